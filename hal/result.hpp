@@ -1,0 +1,56 @@
+#pragma once
+// Result<T, E>: the value of a fallible call, or the error that stopped it (house style: errors
+// are values; no exceptions, no bare bool, no -errno). A small subset of C++23 std::expected that
+// builds freestanding: no heap, no exceptions. Reading value() of an error is a programming error.
+#include <type_traits>
+#include <utility>
+
+namespace hal {
+
+/// Tag for constructing an error result: `return Err{I2cError::Timeout};`.
+template <class E> struct Err {
+    E error;
+};
+template <class E> Err(E) -> Err<E>;
+
+template <class T, class E> class [[nodiscard]] Result {
+    static_assert(std::is_trivially_destructible_v<T> && std::is_trivially_destructible_v<E>,
+                  "Result holds plain values only (freestanding, no destructors to run)");
+
+  public:
+    constexpr Result(T value) : ok_{true}, value_{value} {}             // NOLINT: implicit by design
+    constexpr Result(Err<E> err) : ok_{false}, error_{err.error} {}    // NOLINT: implicit by design
+
+    [[nodiscard]] constexpr bool ok() const { return ok_; }
+    constexpr explicit operator bool() const { return ok_; }
+    /// The value; only valid when ok().
+    [[nodiscard]] constexpr const T& value() const { return value_; }
+    [[nodiscard]] constexpr T& value() { return value_; }
+    /// The error; only valid when !ok().
+    [[nodiscard]] constexpr E error() const { return error_; }
+    [[nodiscard]] constexpr T value_or(T fallback) const { return ok_ ? value_ : fallback; }
+
+  private:
+    bool ok_;
+    union {
+        T value_;
+        E error_;
+    };
+};
+
+/// Result of a call that yields no value: ok, or an error.
+template <class E> class [[nodiscard]] Status {
+  public:
+    constexpr Status() = default;
+    constexpr Status(Err<E> err) : ok_{false}, error_{err.error} {}    // NOLINT: implicit by design
+
+    [[nodiscard]] constexpr bool ok() const { return ok_; }
+    constexpr explicit operator bool() const { return ok_; }
+    [[nodiscard]] constexpr E error() const { return error_; }
+
+  private:
+    bool ok_{true};
+    E error_{};
+};
+
+} // namespace hal

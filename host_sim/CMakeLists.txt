@@ -1,0 +1,19 @@
+# host_sim: the firmware libraries linked on a PC over host HAL implementations, and imu-sim.
+# lib/ holds the reusable host code (parsers, importers, evaluation); each imu-sim subcommand is
+# one cmd_<name>.cpp that registers itself. Both are globbed so parts can be added independently.
+find_package(ZLIB REQUIRED)
+
+file(GLOB imu_sim_lib_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lib/*.cpp)
+add_library(imu_sim_lib STATIC ${imu_sim_lib_sources})
+target_include_directories(imu_sim_lib PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(imu_sim_lib PUBLIC fusion hal mpu6050 ZLIB::ZLIB PRIVATE project_warnings)
+if(TARGET hal_host)
+    target_link_libraries(imu_sim_lib PUBLIC hal_host)
+endif()
+if(TARGET firmware_app)
+    target_link_libraries(imu_sim_lib PUBLIC firmware_app)
+endif()
+
+file(GLOB imu_sim_cmd_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)
+add_executable(imu-sim main.cpp ${imu_sim_cmd_sources})
+target_link_libraries(imu-sim PRIVATE imu_sim_lib project_warnings)

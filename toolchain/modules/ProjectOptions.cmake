@@ -1,0 +1,26 @@
+# Compiler policy shared by every build (house style, Tooling).
+include_guard(GLOBAL)
+
+# The project's own warning set, applied with -Werror to the project's own targets only.
+add_library(project_warnings INTERFACE)
+target_compile_options(project_warnings INTERFACE
+    -Wall -Wextra -Wpedantic -Werror -Wconversion -Wsign-conversion -Wshadow -Wcast-align
+    $<$<COMPILE_LANGUAGE:CXX>:-Wold-style-cast> -Wfloat-equal -Wundef -Wdouble-promotion)
+
+# Bit-identical float results on host and target: no fused multiply-add contraction.
+add_compile_options(-ffp-contract=off)
+
+if(NOT CMAKE_CROSSCOMPILING)
+    option(SANITIZE "Build the host code with ASan + UBSan" OFF)
+    if(SANITIZE)
+        add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all
+                            -fno-omit-frame-pointer)
+        add_link_options(-fsanitize=address,undefined)
+    endif()
+    option(BUILD_BENCHMARKS "Build the Google Benchmark programs" OFF)
+endif()
+
+# Path to the shared recordings (../shared/data next to the checkout); tests take it from here.
+set(SHARED_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH "shared/data recordings")
+get_filename_component(SHARED_DATA_DIR "${SHARED_DATA_DIR}" ABSOLUTE)
+set(TEST_DATA_DIR "${CMAKE_SOURCE_DIR}/tests/data")

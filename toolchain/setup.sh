@@ -1,0 +1,37 @@
+#!/usr/bin/env bash
+# Installs, with apt-get and only when missing, every Debian package this project needs.
+# Idempotent; prints nothing when everything is already there. Run as root on Debian bookworm.
+set -euo pipefail
+
+packages=(
+    # host build and tests
+    cmake ninja-build g++ make pkg-config
+    googletest libgtest-dev libgmock-dev libbenchmark-dev
+    zlib1g-dev          # imu-sim reads the gzip'd recordings in ../shared/data directly
+    libeigen3-dev       # independent oracle for the rotation maths (host tests only)
+    # cross toolchain and emulator
+    gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib binutils-arm-none-eabi
+    qemu-system-arm
+    # analysis (clang for fuzzing and sanitizers, clang-tidy, cppcheck, clang-format)
+    clang clang-tidy clang-format cppcheck libclang-rt-14-dev
+    # cross-checks: the independent accuracy scorer needs numpy; sigrok decodes I2C captures
+    python3 python3-numpy
+)
+
+missing=()
+for p in "${packages[@]}"; do
+    if ! dpkg-query -W -f='${db:Status-Abbrev}' "$p" 2>/dev/null | grep -q '^ii'; then
+        missing+=("$p")
+    fi
+done
+[ ${#missing[@]} -eq 0 ] && exit 0
+
+echo "setup: installing ${missing[*]}"
+if [ "$(id -u)" -ne 0 ]; then
+    echo "setup: must run as root to install packages (or install them yourself)" >&2
+    exit 1
+fi
+export DEBIAN_FRONTEND=noninteractive
+apt-get update -qq
+apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+echo "setup: done"
