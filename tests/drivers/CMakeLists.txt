@@ -1,0 +1,5 @@
+# MPU-6050 driver tests over scripted, replay and register-model buses.
+file(GLOB driver_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+if(driver_test_sources)
+    project_add_gtest(driver_tests SOURCES ${driver_test_sources} LIBS imu_sim_lib mpu6050)
+endif()
