@@ -1,0 +1,64 @@
+# Board support and firmware images for the board chosen by FIRMWARE_BOARD (set by the preset).
+include(Firmware)
+
+set(FIRMWARE_BOARD "" CACHE STRING
+    "stm32f411_blackpill, stm32f103_bluepill, qemu_netduinoplus2 or qemu_stm32vldiscovery")
+set(FIRMWARE_LINKER_COMMON_DIR ${CMAKE_CURRENT_SOURCE_DIR}/common)
+
+if(FIRMWARE_BOARD STREQUAL "stm32f411_blackpill")
+    set(board_ld stm32f411ce.ld)
+    set(board_hal hal_stm32f4)
+    set(board_openocd stm32f4x.cfg)
+elseif(FIRMWARE_BOARD STREQUAL "stm32f103_bluepill")
+    set(board_ld stm32f103c8.ld)
+    set(board_hal hal_stm32f1)
+    set(board_openocd stm32f1x.cfg)
+elseif(FIRMWARE_BOARD STREQUAL "qemu_netduinoplus2")
+    set(board_ld stm32f405rg.ld)
+    set(board_hal "")
+    set(board_qemu_machine netduinoplus2)
+elseif(FIRMWARE_BOARD STREQUAL "qemu_stm32vldiscovery")
+    set(board_ld stm32f100rb.ld)
+    set(board_hal "")
+    set(board_qemu_machine stm32vldiscovery)
+else()
+    message(FATAL_ERROR "FIRMWARE_BOARD '${FIRMWARE_BOARD}' is not a known board (use a preset)")
+endif()
+message(STATUS "Firmware board: ${FIRMWARE_BOARD} (${ARM_CORE})")
+
+# Boards without an FPU run the fixed-point filter: their images must not link soft-float.
+set(no_soft_float "")
+if(NOT ARM_HAS_FPU)
+    set(no_soft_float NO_SOFT_FLOAT)
+endif()
+
+add_library(board_support OBJECT
+    common/startup.cpp common/fault.cpp ${FIRMWARE_BOARD}/board.cpp)
+target_link_libraries(board_support PUBLIC hal hal_cortex_m ${board_hal} PRIVATE project_warnings)
+target_include_directories(board_support PUBLIC ${PROJECT_SOURCE_DIR})
+
+set(board_linker_script ${CMAKE_CURRENT_SOURCE_DIR}/${FIRMWARE_BOARD}/${board_ld})
+set(app_dir ${PROJECT_SOURCE_DIR}/firmware/app)
+
+add_firmware_image(imu-fw LINKER_SCRIPT ${board_linker_script} ${no_soft_float}
+    SOURCES ${app_dir}/boot_main.cpp
+    LIBS board_support firmware_app)
+target_compile_definitions(imu-fw PRIVATE FIRMWARE_VERSION="${PROJECT_VERSION}")
+
+if(board_qemu_machine)
+    find_program(QEMU_SYSTEM_ARM qemu-system-arm REQUIRED)
+    add_qemu_test(qemu.boot IMAGE imu-fw MACHINE ${board_qemu_machine} EXPECT_EXIT 0
+        EXPECT_REGEX "board: qemu-" "core: Cortex-M" "clock: [0-9]+ Hz" "boot: PASS")
+
+    add_firmware_image(fault-probe LINKER_SCRIPT ${board_linker_script} ${no_soft_float}
+        SOURCES ${app_dir}/fault_probe_main.cpp
+        LIBS board_support firmware_app)
+    add_qemu_test(qemu.hardfault_reported IMAGE fault-probe MACHINE ${board_qemu_machine}
+        EXPECT_EXIT 3 EXPECT_REGEX "\\*\\*\\* HardFault" "pc=0x[0-9A-F]+")
+else()
+    set(dfu "")
+    if(FIRMWARE_BOARD STREQUAL "stm32f411_blackpill")
+        set(dfu DFU) # the F411 ROM bootloader speaks USB DFU
+    endif()
+    add_flash_targets(IMAGE imu-fw OPENOCD_TARGET ${board_openocd} ${dfu})
+endif()

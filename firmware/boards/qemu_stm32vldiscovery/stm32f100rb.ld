@@ -1,0 +1,8 @@
+/* STM32F100RB as QEMU's stm32vldiscovery models it: 128 KB flash, 8 KB SRAM */
+MEMORY
+{
+    FLASH (rx)  : ORIGIN = 0x08000000, LENGTH = 128K
+    RAM   (rwx) : ORIGIN = 0x20000000, LENGTH = 8K
+}
+__stack_size = 2K;
+INCLUDE sections.ld
