@@ -75,6 +75,18 @@ T asin_clamped(T v) {
 }
 
 template <class T>
+T exp(T v) {
+    using std::exp;
+    return exp(v);
+}
+
+template <class T>
+T log(T v) {
+    using std::log;
+    return log(v);
+}
+
+template <class T>
 T floor(T v) {
     using std::floor;
     return floor(v);
