@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
+#include <algorithm>
 #include <random>
 #include <string>
 
@@ -76,6 +77,11 @@ inline Eigen::Matrix3d to_eigen(const fusion::Mat3d& m) {
         }
     }
     return r;
+}
+
+/// Largest component difference between two vectors.
+inline double max_abs_diff(const fusion::Vec3d& a, const fusion::Vec3d& b) {
+    return std::max({std::abs(a.x - b.x), std::abs(a.y - b.y), std::abs(a.z - b.z)});
 }
 
 /// Largest absolute difference between the matrices' elements.

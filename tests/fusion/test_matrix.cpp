@@ -21,10 +21,7 @@ TEST(QuaternionToMatrix, MatchesEigenAndTheStatedConvention) {
         ASSERT_DOUBLE_EQ(m(0, 1), 2.0 * (q.x * q.y - q.w * q.z));
         // v_earth = R v_sensor = q.rotate(v_sensor)
         const Vec3d v = rng.vector(1.0);
-        const Vec3d a = m * v, b = q.rotate(v);
-        ASSERT_NEAR(a.x, b.x, 1e-15);
-        ASSERT_NEAR(a.y, b.y, 1e-15);
-        ASSERT_NEAR(a.z, b.z, 1e-15);
+        ASSERT_LT(maths_test::max_abs_diff(m * v, q.rotate(v)), 1e-15);
     }
 }
 

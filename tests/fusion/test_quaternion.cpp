@@ -13,12 +13,6 @@ using maths_test::to_eigen;
 constexpr int kCases = 5000;
 constexpr double kTol = 1e-14;
 
-void expect_vec_near(const Vec3d& a, const Eigen::Vector3d& b, double tol) {
-    EXPECT_NEAR(a.x, b.x(), tol);
-    EXPECT_NEAR(a.y, b.y(), tol);
-    EXPECT_NEAR(a.z, b.z(), tol);
-}
-
 TEST(QuaternionProduct, MatchesEigenHamiltonProduct) {
     Rng rng;
     for (int n = 0; n < kCases; ++n) {
@@ -38,14 +32,13 @@ TEST(QuaternionRotate, MatchesEigenAndPreservesLength) {
         const Quaterniond q = rng.rotation();
         const Vec3d v = rng.vector(10.0);
         const Vec3d r = q.rotate(v);
-        expect_vec_near(r, to_eigen(q) * to_eigen(v), 1e-13);
+        const Eigen::Vector3d e = to_eigen(q) * to_eigen(v);
+        ASSERT_LT(maths_test::max_abs_diff(r, Vec3d{e.x(), e.y(), e.z()}), 1e-13);
         ASSERT_NEAR(r.norm(), v.norm(), 1e-13);
         // (0, r) == q (0, v) q*: the sandwich product, done the long way.
         const Quaterniond s = q * Quaterniond::pure(v) * q.conjugate();
         ASSERT_NEAR(s.w, 0.0, 1e-13);
-        ASSERT_NEAR(s.x, r.x, 1e-13);
-        ASSERT_NEAR(s.y, r.y, 1e-13);
-        ASSERT_NEAR(s.z, r.z, 1e-13);
+        ASSERT_LT(maths_test::max_abs_diff(s.vec(), r), 1e-13);
     }
 }
 
@@ -54,11 +47,7 @@ TEST(QuaternionProduct, ComposesRightFactorFirst) {
     for (int n = 0; n < kCases; ++n) {
         const Quaterniond a = rng.rotation(), b = rng.rotation();
         const Vec3d v = rng.vector(1.0);
-        const Vec3d lhs = (a * b).rotate(v);
-        const Vec3d rhs = a.rotate(b.rotate(v));
-        ASSERT_NEAR(lhs.x, rhs.x, 1e-14);
-        ASSERT_NEAR(lhs.y, rhs.y, 1e-14);
-        ASSERT_NEAR(lhs.z, rhs.z, 1e-14);
+        ASSERT_LT(maths_test::max_abs_diff((a * b).rotate(v), a.rotate(b.rotate(v))), 1e-14);
     }
 }
 
