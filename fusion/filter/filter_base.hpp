@@ -1,0 +1,87 @@
+#pragma once
+// State and outputs shared by the Madgwick filter variants (classic.hpp, robust.hpp): the
+// quaternion, the start from the accelerometer, the input guard and the getters. Generic over the
+// scalar type T (float, or fusion::fixed::Q<F>), no heap, no exceptions.
+#include <cstdint>
+
+#include "fusion/filter/arith.hpp"
+#include "fusion/quaternion.hpp"
+#include "fusion/vector3.hpp"
+
+namespace fusion::filter {
+
+/// What update() did with a sample.
+enum class UpdateResult : std::uint8_t {
+    corrected, ///< gyro integration plus accelerometer correction
+    gyro_only, ///< zero accelerometer vector (or zero gradient): gyro integration only
+    rejected,  ///< non-finite input, dt <= 0 or dt > max_dt_s: state unchanged, counted
+};
+
+/// Internal flags (x-io Fusion's shape).
+struct Flags {
+    bool initialising = true; ///< no sample accepted yet, or the start-up gain ramp is active
+    bool at_rest = false;     ///< rest detector: bias being learnt from the gyro mean
+    bool recovering = false;  ///< gyro over-range recovery: start-up gain in use
+    bool accel_rejected = false; ///< the last sample's accelerometer was rejected
+};
+
+template <class T>
+class FilterBase {
+  public:
+    using Scalar = T;
+    using A = Arith<T>;
+
+    /// Orientation, sensor-to-earth (earth z up; heading is not observable in 6D).
+    constexpr const Quaternion<T>& quaternion() const { return q_; }
+    /// Earth gravity direction in the sensor frame (unit, "up"): R(q)^T (0, 0, 1).
+    constexpr Vec3<T> gravity() const {
+        const T two = T(2);
+        return {two * (q_.x * q_.z - q_.w * q_.y), two * (q_.w * q_.x + q_.y * q_.z),
+                q_.w * q_.w - q_.x * q_.x - q_.y * q_.y + q_.z * q_.z};
+    }
+    /// Last accepted accelerometer sample minus gravity, in g, sensor frame.
+    constexpr Vec3<T> linear_acceleration() const { return last_accel_ - gravity(); }
+    /// Number of samples rejected by the input guard since reset().
+    constexpr std::uint32_t rejected_count() const { return rejected_; }
+
+  protected:
+    /// Inclination from one accelerometer direction: the shortest arc taking a to earth up,
+    /// q = normalise(1 + a.z, a x z) for unit a (heading 0). a = -z gives 180 deg about x.
+    static constexpr Quaternion<T> from_accel(T ax, T ay, T az) {
+        if (!A::normalize3(ax, ay, az)) {
+            return Quaternion<T>::identity();
+        }
+        T w = T(1) + az;
+        T x = ay;
+        T y = -ax;
+        T z = T(0);
+        if (!A::normalize4(w, x, y, z)) {
+            return {T(0), T(1), T(0), T(0)};
+        }
+        return {w, x, y, z};
+    }
+
+    /// True when the sample may be used: finite values, 0 < dt <= max_dt.
+    static bool accept(const Vec3<T>& g, const Vec3<T>& a, T dt, T max_dt) {
+        // One finiteness test on the sum: NaN and inf propagate through additions (a sum that
+        // overflows float is rejected as well; no physical input is that large).
+        if (!A::valid(g.x + g.y + g.z + a.x + a.y + a.z + dt)) {
+            return false;
+        }
+        return dt > T(0) && !(max_dt < dt);
+    }
+
+    void reset_base() {
+        q_ = Quaternion<T>::identity();
+        last_accel_ = Vec3<T>{T(0), T(0), T(0)};
+        rejected_ = 0;
+        initialised_ = false;
+    }
+
+    Quaternion<T> q_ = Quaternion<T>::identity();
+    Vec3<T> last_accel_{T(0), T(0), T(0)};
+    std::uint32_t rejected_ = 0;
+    bool initialised_ = false;
+};
+
+} // namespace fusion::filter

@@ -1,0 +1,225 @@
+#pragma once
+// `robust` (the default): the Madgwick 2010 gradient-descent core (gradient.hpp, shared with
+// classic.hpp) plus switchable parts, each measured on the BROAD trials (docs/filters.md):
+//  1. start from the first accelerometer sample;
+//  2. correction reference = the accelerometer low-pass filtered in an almost-inertial frame: the
+//     filter state r is transported with the bias-corrected gyro as a vector fixed in the
+//     gyro-integrated frame, seen from the sensor (r' = r - dt w x r + dt^2/2 w x (w x r), the
+//     second-order expansion of the rotation), then r += (dt / tau) (a - r). Linear accelerations
+//     average out in that frame while gravity does not (idea: VQF, Laidig & Seel 2023, sec. 3.2,
+//     which filters in the inertial frame; here the same filter expressed in sensor axes);
+//  3. the gradient step toward that reference with gain beta, with a start-up ramp;
+//  4. gyro bias: Madgwick's zeta term (report eq. 47-48, w_eps = 2 q* (x) s_hat) and a rest
+//     detector (gyro steady and close to the bias, accelerometer close to the reference) that
+//     moves the bias to the gyro mean while at rest;
+//  5. acceleration rejection (|a| far from 1 g: sample kept out of the reference low-pass);
+//  6. gyro over-range recovery (start-up gain for a while after an axis nears full scale).
+// T = float, or fixed::Q24 for `robust-fixed`.
+#include "fusion/filter/filter_base.hpp"
+#include "fusion/filter/gradient.hpp"
+#include "fusion/filter/settings.hpp"
+
+namespace fusion::filter {
+
+template <class T>
+class Robust : public FilterBase<T> {
+    using A = Arith<T>;
+
+  public:
+    using Settings = RobustSettings;
+    /// Settings converted to T once (constexpr: for fixed point, at compile time).
+    struct Coefficients {
+        T beta, max_dt;
+        T inv_accel_tau;            ///< 1 / accel_tau_s; 0 = raw accelerometer as reference
+        T startup_gain, startup_time, startup_slope; ///< slope = (gain - beta) / time
+        T zeta;
+        T rest_dev2, rest_max2, rest_acc2, rest_time, inv_rest_lpf_tau, inv_rest_bias_tau;
+        T reject_lo2, reject_hi2;   ///< (1 -+ accel_reject_g)^2; hi2 = 0: off
+        T gyro_limit, recovery_time; ///< gyro_limit = 0: off
+        bool init_from_accel, rest_bias;
+    };
+    static constexpr Coefficients coefficients(const Settings& s) {
+        constexpr double deg = 3.14159265358979323846 / 180.0;
+        const double dev = static_cast<double>(s.rest_gyro_dev_dps) * deg;
+        const double mx = static_cast<double>(s.rest_gyro_max_dps) * deg;
+        const double acc = static_cast<double>(s.rest_accel_g);
+        const double rj = static_cast<double>(s.accel_reject_g);
+        const bool ramp = s.startup_time_s > 0.0f;
+        return {A::from_settings(s.beta),
+                A::from_settings(s.max_dt_s),
+                s.accel_tau_s > 0.0f ? A::constant(1.0 / static_cast<double>(s.accel_tau_s)) : T(0),
+                A::from_settings(s.startup_gain),
+                A::from_settings(s.startup_time_s),
+                ramp ? A::constant(static_cast<double>(s.startup_gain - s.beta) /
+                                   static_cast<double>(s.startup_time_s))
+                     : T(0),
+                A::from_settings(s.zeta),
+                A::constant(dev * dev),
+                A::constant(mx * mx),
+                A::constant(acc * acc),
+                A::from_settings(s.rest_time_s),
+                A::constant(1.0 / static_cast<double>(s.rest_lpf_tau_s)),
+                A::constant(1.0 / static_cast<double>(s.rest_bias_tau_s)),
+                rj > 0.0 ? A::constant((1.0 - rj) * (1.0 - rj)) : T(0),
+                rj > 0.0 ? A::constant((1.0 + rj) * (1.0 + rj)) : T(0),
+                A::constant(0.98 * static_cast<double>(s.gyro_range_dps) * deg),
+                A::from_settings(s.recovery_time_s),
+                s.init_from_accel,
+                s.rest_bias};
+    }
+
+    Robust() : c_(coefficients(Settings{})) {}
+    constexpr explicit Robust(const Coefficients& c) : c_(c) {}
+
+    /// Validates and applies settings; on error the filter keeps its previous settings.
+    SettingsError configure(const Settings& s) {
+        const SettingsError e = validate(s);
+        if (e == SettingsError::ok) {
+            c_ = coefficients(s);
+        }
+        return e;
+    }
+    void reset() {
+        this->reset_base();
+        bias_ = ref_ = gyro_mean_ = Vec3<T>{T(0), T(0), T(0)};
+        elapsed_ = rest_elapsed_ = recovery_left_ = T(0);
+        flags_ = Flags{};
+    }
+    constexpr Flags flags() const { return flags_; }
+    /// Gyro bias estimate, rad/s (subtracted from the gyro before integration).
+    constexpr const Vec3<T>& bias() const { return bias_; }
+    /// The correction reference: low-pass filtered accelerometer, g, sensor frame.
+    constexpr const Vec3<T>& reference() const { return ref_; }
+    /// Sets the bias estimate (e.g. from calibration); rad/s.
+    void set_bias(const Vec3<T>& b) { bias_ = b; }
+
+    /// One sample: gyro in rad/s, accelerometer in g, dt in s.
+    UpdateResult update(const Vec3<T>& gyro_rad_s, const Vec3<T>& accel_g, T dt_s) {
+        const Vec3<T>& g = gyro_rad_s;
+        const Vec3<T>& a = accel_g;
+        if (!this->accept(g, a, dt_s, c_.max_dt)) {
+            ++this->rejected_;
+            return UpdateResult::rejected;
+        }
+        if (!this->initialised_) {
+            start(g, a);
+        }
+        this->last_accel_ = a;
+        const T wx = g.x - bias_.x, wy = g.y - bias_.y, wz = g.z - bias_.z;
+        const T gain = gain_now(g, dt_s);
+        update_reference(wx, wy, wz, a, dt_s);
+        if (c_.rest_bias) {
+            detect_rest(g, a, dt_s);
+        }
+
+        T rx = ref_.x, ry = ref_.y, rz = ref_.z;
+        Quaternion<T> step{T(0), T(0), T(0), T(0)};
+        UpdateResult result = UpdateResult::gyro_only;
+        if (A::normalize3(rx, ry, rz)) {
+            Quaternion<T> s = madgwick_gradient(this->q_, rx, ry, rz);
+            if (A::normalize4(s.w, s.x, s.y, s.z)) {
+                const T k = gain * dt_s;
+                step = {s.w * k, s.x * k, s.y * k, s.z * k};
+                result = UpdateResult::corrected;
+                if (c_.zeta > T(0)) {
+                    zeta_step(s, dt_s);
+                }
+            }
+        }
+        madgwick_integrate<T, A>(this->q_, wx, wy, wz, step, dt_s * A::constant(0.5));
+        return result;
+    }
+
+  private:
+    void start(const Vec3<T>& g, const Vec3<T>& a) {
+        if (c_.init_from_accel) {
+            this->q_ = this->from_accel(a.x, a.y, a.z);
+        }
+        ref_ = a;
+        gyro_mean_ = g;
+        this->initialised_ = true;
+    }
+
+    /// Start-up ramp (and over-range recovery): gain - slope * elapsed, down to beta.
+    T gain_now(const Vec3<T>& g, T dt) {
+        if (c_.gyro_limit > T(0) && (c_.gyro_limit < g.x || g.x < -c_.gyro_limit ||
+                                     c_.gyro_limit < g.y || g.y < -c_.gyro_limit ||
+                                     c_.gyro_limit < g.z || g.z < -c_.gyro_limit)) {
+            recovery_left_ = c_.recovery_time;
+        }
+        flags_.recovering = recovery_left_ > T(0);
+        if (flags_.recovering) {
+            recovery_left_ -= dt;
+            return c_.startup_gain;
+        }
+        flags_.initialising = elapsed_ < c_.startup_time;
+        if (flags_.initialising) {
+            const T gain = c_.startup_gain - c_.startup_slope * elapsed_;
+            elapsed_ += dt;
+            return gain;
+        }
+        return c_.beta;
+    }
+
+    /// Reference low-pass in the gyro-integrated frame (see the header comment, part 2).
+    void update_reference(T wx, T wy, T wz, const Vec3<T>& a, T dt) {
+        if (!(c_.inv_accel_tau > T(0)) || flags_.recovering) {
+            ref_ = a; // no filtered reference, or its gyro transport was over range
+            return;
+        }
+        const Vec3<T> th{wx * dt, wy * dt, wz * dt};
+        const Vec3<T> c1 = th.cross(ref_);
+        const Vec3<T> c2 = th.cross(c1);
+        const T half = A::constant(0.5);
+        ref_ = Vec3<T>{ref_.x - c1.x + half * c2.x, ref_.y - c1.y + half * c2.y,
+                       ref_.z - c1.z + half * c2.z};
+        if (c_.reject_hi2 > T(0)) {
+            const T n2 = a.squared_norm();
+            flags_.accel_rejected = n2 < c_.reject_lo2 || c_.reject_hi2 < n2;
+            if (flags_.accel_rejected) {
+                return;
+            }
+        }
+        const T k = dt * c_.inv_accel_tau;
+        ref_ = Vec3<T>{ref_.x + k * (a.x - ref_.x), ref_.y + k * (a.y - ref_.y),
+                       ref_.z + k * (a.z - ref_.z)};
+    }
+
+    /// Rest detector and bias update at rest (settings: rest_*).
+    void detect_rest(const Vec3<T>& g, const Vec3<T>& a, T dt) {
+        const T k = dt * c_.inv_rest_lpf_tau;
+        gyro_mean_ += (g - gyro_mean_) * k;
+        const bool still = (g - gyro_mean_).squared_norm() < c_.rest_dev2 &&
+                           (gyro_mean_ - bias_).squared_norm() < c_.rest_max2 &&
+                           (a - ref_).squared_norm() < c_.rest_acc2;
+        if (!still) {
+            rest_elapsed_ = T(0);
+            flags_.at_rest = false;
+            return;
+        }
+        if (rest_elapsed_ < c_.rest_time) {
+            rest_elapsed_ += dt;
+            return;
+        }
+        flags_.at_rest = true;
+        bias_ += (gyro_mean_ - bias_) * (dt * c_.inv_rest_bias_tau);
+    }
+
+    /// Madgwick 2010 eq. 47-48: w_eps = 2 q* (x) s_hat (vector part), bias += zeta w_eps dt.
+    void zeta_step(const Quaternion<T>& s, T dt) {
+        const Quaternion<T>& q = this->q_;
+        const T k = A::constant(2.0) * c_.zeta * dt;
+        bias_.x += k * (q.w * s.x - q.x * s.w - q.y * s.z + q.z * s.y);
+        bias_.y += k * (q.w * s.y + q.x * s.z - q.y * s.w - q.z * s.x);
+        bias_.z += k * (q.w * s.z - q.x * s.y + q.y * s.x - q.z * s.w);
+    }
+
+    Coefficients c_;
+    Vec3<T> bias_{T(0), T(0), T(0)};
+    Vec3<T> ref_{T(0), T(0), T(0)};
+    Vec3<T> gyro_mean_{T(0), T(0), T(0)};
+    T elapsed_ = T(0), rest_elapsed_ = T(0), recovery_left_ = T(0);
+    Flags flags_{};
+};
+
+} // namespace fusion::filter

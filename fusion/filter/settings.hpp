@@ -1,0 +1,119 @@
+#pragma once
+// Settings of the Madgwick filters in natural units, validated once (x-io Fusion's shape).
+// Every part of the robust variant is switched off by its zero value; docs/filters.md says what
+// each part measured on the BROAD trials and why the defaults are what they are.
+#include <cstdint>
+
+namespace fusion::filter {
+
+enum class SettingsError : std::uint8_t {
+    ok,
+    beta_out_of_range,          ///< beta must be in [0, 10] rad/s
+    max_dt_out_of_range,        ///< max_dt_s must be in (0, 100] s
+    accel_tau_out_of_range,     ///< accel_tau_s must be 0 (off) or in [0.01, 100] s
+    startup_out_of_range,       ///< startup_gain in [0, 10], startup_time_s in [0, 60] s
+    zeta_out_of_range,          ///< zeta must be in [0, 1] rad/s^2
+    rest_out_of_range,          ///< rest thresholds > 0 and times in (0, 600] s
+    gyro_range_out_of_range,    ///< gyro_range_dps must be 0 (off) or in [100, 5000] deg/s
+    accel_reject_out_of_range,  ///< accel_reject_g must be 0 (off) or in (0, 16] g
+};
+
+/// Human-readable name of a settings error.
+constexpr const char* to_string(SettingsError e) {
+    switch (e) {
+    case SettingsError::ok: return "ok";
+    case SettingsError::beta_out_of_range: return "beta must be in [0, 10] rad/s";
+    case SettingsError::max_dt_out_of_range: return "max_dt_s must be in (0, 100] s";
+    case SettingsError::accel_tau_out_of_range: return "accel_tau_s must be 0 or in [0.01, 100] s";
+    case SettingsError::startup_out_of_range: return "startup_gain in [0, 10], startup_time_s in [0, 60] s";
+    case SettingsError::zeta_out_of_range: return "zeta must be in [0, 1] rad/s^2";
+    case SettingsError::rest_out_of_range: return "rest thresholds must be > 0, times in (0, 600] s";
+    case SettingsError::gyro_range_out_of_range: return "gyro_range_dps must be 0 or in [100, 5000]";
+    case SettingsError::accel_reject_out_of_range: return "accel_reject_g must be 0 or in (0, 16] g";
+    }
+    return "unknown";
+}
+
+/// Classic Madgwick (2010): the gain and the start.
+struct ClassicSettings {
+    float beta = 0.033f;          ///< gradient-descent gain beta (Madgwick's unit: rad/s)
+    bool init_from_accel = true;  ///< first sample with |a| > 0 sets the inclination (heading 0)
+    float max_dt_s = 1.0f;        ///< samples with dt_s above this are rejected (and counted)
+};
+
+/// The robust variant: the classic core plus switchable parts (0 / false = off).
+struct RobustSettings {
+    float beta = 0.033f;          ///< gain of the gradient step on the filtered reference, rad/s
+    bool init_from_accel = true;
+    float max_dt_s = 1.0f;
+    /// Time constant of the accelerometer low-pass in the gyro-integrated (almost inertial) frame
+    /// (VQF, Laidig & Seel 2023, sec. 3.2): the correction reference. 0 = raw accelerometer.
+    float accel_tau_s = 3.0f;
+    /// Start-up ramp: gain falls linearly from startup_gain to beta over startup_time_s.
+    float startup_gain = 0.5f;
+    float startup_time_s = 3.0f;
+    /// Madgwick's gyro bias drift gain zeta (report eq. 47-48), rad/s^2. 0 = off.
+    float zeta = 0.0f;
+    /// Rest detector: |w - w_lpf| < rest_gyro_dev_dps, |w_lpf - bias| < rest_gyro_max_dps and
+    /// |a - a_ref| < rest_accel_g for rest_time_s; then bias -> gyro mean with rest_bias_tau_s.
+    bool rest_bias = true;
+    float rest_gyro_dev_dps = 2.0f;
+    float rest_gyro_max_dps = 10.0f;
+    float rest_accel_g = 0.1f;
+    float rest_time_s = 1.5f;
+    float rest_lpf_tau_s = 0.5f;
+    float rest_bias_tau_s = 2.0f;
+    /// Acceleration rejection: a sample whose |a| differs from 1 g by more than this does not
+    /// enter the reference low-pass (0 = off).
+    float accel_reject_g = 0.0f;
+    /// Gyro over-range recovery: when an axis exceeds 98 % of gyro_range_dps, the start-up gain
+    /// is used for recovery_time_s (0 = off). Needs startup_gain > 0.
+    float gyro_range_dps = 0.0f;
+    float recovery_time_s = 1.0f;
+};
+
+constexpr bool in_range(float v, float lo, float hi) { return v >= lo && v <= hi; }
+/// Exactly zero (the 'off' value of a setting); false for NaN.
+constexpr bool is_off(float v) { return v >= 0.0f && v <= 0.0f; }
+
+constexpr SettingsError validate(const ClassicSettings& s) {
+    if (!in_range(s.beta, 0.0f, 10.0f)) {
+        return SettingsError::beta_out_of_range;
+    }
+    if (!(s.max_dt_s > 0.0f && s.max_dt_s <= 100.0f)) {
+        return SettingsError::max_dt_out_of_range;
+    }
+    return SettingsError::ok;
+}
+
+constexpr SettingsError validate(const RobustSettings& s) {
+    const SettingsError base = validate(ClassicSettings{s.beta, s.init_from_accel, s.max_dt_s});
+    if (base != SettingsError::ok) {
+        return base;
+    }
+    if (!(is_off(s.accel_tau_s) || in_range(s.accel_tau_s, 0.01f, 100.0f))) {
+        return SettingsError::accel_tau_out_of_range;
+    }
+    if (!in_range(s.startup_gain, 0.0f, 10.0f) || !in_range(s.startup_time_s, 0.0f, 60.0f)) {
+        return SettingsError::startup_out_of_range;
+    }
+    if (!in_range(s.zeta, 0.0f, 1.0f)) {
+        return SettingsError::zeta_out_of_range;
+    }
+    if (s.rest_bias && !(s.rest_gyro_dev_dps > 0.0f && s.rest_gyro_max_dps > 0.0f &&
+                         s.rest_accel_g > 0.0f && in_range(s.rest_time_s, 0.001f, 600.0f) &&
+                         in_range(s.rest_lpf_tau_s, 0.001f, 600.0f) &&
+                         in_range(s.rest_bias_tau_s, 0.001f, 600.0f))) {
+        return SettingsError::rest_out_of_range;
+    }
+    if (!(is_off(s.gyro_range_dps) || in_range(s.gyro_range_dps, 100.0f, 5000.0f)) ||
+        !in_range(s.recovery_time_s, 0.0f, 600.0f)) {
+        return SettingsError::gyro_range_out_of_range;
+    }
+    if (!(is_off(s.accel_reject_g) || in_range(s.accel_reject_g, 1e-6f, 16.0f))) {
+        return SettingsError::accel_reject_out_of_range;
+    }
+    return SettingsError::ok;
+}
+
+} // namespace fusion::filter

@@ -1,0 +1,89 @@
+#pragma once
+// Integer inverse square root, no float: 1/sqrt(N) for an unsigned 64-bit N, as a mantissa r in
+// Q1.30 (r in [1, 2]) and a half-exponent h such that 1/sqrt(N) = r * 2^(h - 62).
+// Method: normalise N by an even left shift e = 2h into M = N * 2^e in [2^62, 2^64), so
+// m = M / 2^64 lies in [1/4, 1); start from a 96-entry table of 1/sqrt(m) at the interval
+// midpoints (relative error <= 0.8 %), then two Newton-Raphson steps r <- r (3 - m r^2) / 2
+// (quadratic convergence: 0.8 % -> 1e-4 -> 2e-8; Newton for 1/sqrt, e.g. Hacker's Delight 2nd
+// ed. section 11-1). Error bound tested in tests/fusion/filter/test_fixed.cpp.
+// Only shifts, adds and 64-bit multiplies: no divide, no float, no pointer punning.
+#include <cstdint>
+
+namespace fusion::fixed {
+
+namespace detail {
+
+/// floor(sqrt(v)) for a 64-bit v, bit by bit (compile-time table construction only).
+constexpr std::uint64_t isqrt64(std::uint64_t v) {
+    std::uint64_t res = 0;
+    std::uint64_t bit = std::uint64_t{1} << 62;
+    while (bit > v) {
+        bit >>= 2;
+    }
+    while (bit != 0) {
+        if (v >= res + bit) {
+            v -= res + bit;
+            res = (res >> 1) + bit;
+        } else {
+            res >>= 1;
+        }
+        bit >>= 2;
+    }
+    return res;
+}
+
+struct RsqrtTable {
+    std::uint32_t r[96];
+};
+
+/// Entry i covers m32 = M >> 32 in [(i + 32) 2^25, (i + 33) 2^25): 2^30 / sqrt(midpoint / 2^32).
+constexpr RsqrtTable make_rsqrt_table() {
+    RsqrtTable t{};
+    for (int i = 0; i < 96; ++i) {
+        const std::uint64_t mid32 = (static_cast<std::uint64_t>(i + 32) << 25) + (std::uint64_t{1} << 24);
+        // 2^30 / sqrt(mid32 / 2^32) = 2^46 / sqrt(mid32) = 2^62 / sqrt(mid32 * 2^32)
+        t.r[i] = static_cast<std::uint32_t>((std::uint64_t{1} << 62) / isqrt64(mid32 << 32));
+    }
+    return t;
+}
+
+inline constexpr RsqrtTable rsqrt_table = make_rsqrt_table();
+
+constexpr int leading_zeros64(std::uint64_t v) {
+#if defined(__GNUC__)
+    return v == 0 ? 64 : __builtin_clzll(v);
+#else
+    int n = 0;
+    for (std::uint64_t bit = std::uint64_t{1} << 63; bit != 0 && (v & bit) == 0; bit >>= 1) {
+        ++n;
+    }
+    return n;
+#endif
+}
+
+} // namespace detail
+
+struct Rsqrt {
+    std::uint32_t r; ///< mantissa, Q1.30, in [2^30, 2^31]
+    int h;           ///< half-exponent: 1/sqrt(N) = r * 2^(h - 62)
+};
+
+/// 1/sqrt(n) for n >= 1 (n == 0 gives {0, 0}: the caller must treat zero itself).
+constexpr Rsqrt inv_sqrt_u64(std::uint64_t n) {
+    if (n == 0) {
+        return {0, 0};
+    }
+    const int e = detail::leading_zeros64(n) & ~1;
+    const std::uint64_t m = n << e;                       // [2^62, 2^64)
+    const std::uint64_t m31 = m >> 33;                    // m in Q0.31, [2^29, 2^31)
+    std::uint64_t r = detail::rsqrt_table.r[(m >> 57) - 32]; // top 7 bits: 32..127
+    for (int i = 0; i < 2; ++i) {
+        const std::uint64_t r2 = (r * r) >> 30;           // Q30, <= 2^32
+        const std::uint64_t mr2 = (m31 * r2) >> 31;       // Q30, < 2^63 before the shift
+        const std::uint64_t t = (std::uint64_t{3} << 30) - mr2;
+        r = (r * t) >> 31;
+    }
+    return {static_cast<std::uint32_t>(r), e / 2};
+}
+
+} // namespace fusion::fixed

@@ -1,0 +1,33 @@
+#pragma once
+// Runs a filter over a sample file (shared/data/broad, mpu6050_real format): raw registers ->
+// SI through drivers/mpu6050/convert.hpp at the header's full scales, dt = 1 / sample_rate_hz,
+// one estimate per input row. The reusable part of `imu-sim replay` and `imu-sim eval --filter`.
+#include <string>
+#include <vector>
+
+#include "host_sim/lib/filter_registry.hpp"
+#include "host_sim/lib/sample_csv.hpp"
+
+namespace imu_sim {
+
+struct EstimateRow {
+    double t_s, qw, qx, qy, qz;
+};
+
+struct ReplayResult {
+    std::vector<EstimateRow> rows; ///< one per input row (rejected rows repeat the last estimate)
+    std::uint32_t rejected = 0;
+    std::array<double, 3> final_bias_rad_s{};
+    std::string error;             ///< non-empty on failure
+};
+
+/// Replays every row in order. `options.gyro_range_dps` 0 means: use the file's gyro_fs_dps.
+ReplayResult replay_samples(const SampleFile& file, FilterOptions options);
+
+/// Writes `t_s,qw,qx,qy,qz` with full precision (%.17g); false with `error` set on failure.
+bool write_estimate_csv(const std::string& path, const std::vector<EstimateRow>& rows,
+                        std::string& error);
+/// Reads an estimate CSV (optional '#' lines, header containing t_s,qw,qx,qy,qz in any order).
+bool read_estimate_csv(const std::string& path, std::vector<EstimateRow>& rows, std::string& error);
+
+} // namespace imu_sim
