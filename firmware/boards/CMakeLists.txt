@@ -62,3 +62,14 @@ else()
     endif()
     add_flash_targets(IMAGE imu-fw OPENOCD_TARGET ${board_openocd} ${dfu})
 endif()
+
+# The soft-float check must be able to fail: an object with float arithmetic, built for this
+# core, has to be rejected.
+if(NOT ARM_HAS_FPU)
+    add_library(softfloat_probe OBJECT ${PROJECT_SOURCE_DIR}/tests/tooling/softfloat_probe.cpp)
+    add_test(NAME tooling.soft_float_check_flags_float_code
+             COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DELF=$<TARGET_OBJECTS:softfloat_probe>
+                     -DFORBID_SOFT_FLOAT=ON -P ${FIRMWARE_TOOLS_DIR}/check_elf_symbols.cmake)
+    set_tests_properties(tooling.soft_float_check_flags_float_code PROPERTIES
+        PASS_REGULAR_EXPRESSION "forbidden symbols: .*__aeabi_fmul \\(soft-float\\)")
+endif()
