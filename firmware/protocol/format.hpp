@@ -5,6 +5,8 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "firmware/protocol/float_bits.hpp"
+
 namespace protocol {
 
 /// Longest decimal text of a uint64_t ("18446744073709551615").
@@ -45,6 +47,111 @@ constexpr std::size_t format_hex(char* out, std::uint64_t value, std::size_t dig
         out[2 + i] = kHex[(value >> shift) & 0xFU];
     }
     return 2 + digits;
+}
+
+/// Most decimal places format_fixed / format_q30 write (more are clamped to this).
+inline constexpr unsigned kMaxDecimals = 9;
+
+/// Longest text of format_fixed / format_q30: '-', 20 integer digits, '.', kMaxDecimals digits.
+inline constexpr std::size_t kMaxFixedChars = 1 + kMaxDecDigits + 1 + kMaxDecimals;
+
+namespace detail {
+
+constexpr std::uint64_t pow10_u64(unsigned n) {
+    std::uint64_t p = 1;
+    for (unsigned i = 0; i < n; ++i) {
+        p *= 10U;
+    }
+    return p;
+}
+
+/// Writes (negative ? -1 : 1) * mantissa * 2^exp2 with exactly `decimals` places, rounded to
+/// nearest with ties to even on the exact binary value (what glibc's printf("%.*f") does).
+/// mantissa < 2^32 and decimals <= kMaxDecimals keep mantissa * 10^decimals below 2^62.
+/// Returns 0 (nothing written) when the scaled value does not fit in 64 bits.
+/// A value that rounds to zero is written without a sign ("0.000", never "-0.000").
+constexpr std::size_t format_binary_fixed(char* out, bool negative, std::uint64_t mantissa,
+                                          int exp2, unsigned decimals) {
+    const std::uint64_t scale = pow10_u64(decimals);
+    std::uint64_t scaled = mantissa * scale;
+    if (exp2 < 0) {
+        const unsigned shift = static_cast<unsigned>(-exp2);
+        if (shift >= 63U) {
+            scaled = 0; // scaled < 2^62 is below half a unit: rounds to 0
+        } else {
+            const std::uint64_t rem = scaled & ((std::uint64_t{1} << shift) - 1U);
+            const std::uint64_t half = std::uint64_t{1} << (shift - 1U);
+            scaled >>= shift;
+            if (rem > half || (rem == half && (scaled & 1U) != 0U)) {
+                ++scaled;
+            }
+        }
+    } else if (exp2 > 0) {
+        const unsigned shift = static_cast<unsigned>(exp2);
+        if (shift >= 64U || scaled > (~std::uint64_t{0} >> shift)) {
+            return 0;
+        }
+        scaled <<= shift;
+    }
+    std::size_t n = 0;
+    if (negative && scaled != 0U) {
+        out[n++] = '-';
+    }
+    n += format_u64(out + n, scaled / scale);
+    if (decimals > 0U) {
+        out[n++] = '.';
+        std::uint64_t fraction = scaled % scale;
+        for (unsigned i = decimals; i > 0U; --i) {
+            out[n + i - 1U] = static_cast<char>('0' + static_cast<int>(fraction % 10U));
+            fraction /= 10U;
+        }
+        n += decimals;
+    }
+    return n;
+}
+
+constexpr std::size_t copy_text(char* out, const char* text) {
+    std::size_t n = 0;
+    for (; text[n] != '\0'; ++n) {
+        out[n] = text[n];
+    }
+    return n;
+}
+
+} // namespace detail
+
+/// Writes `value` in fixed-point decimal with exactly `decimals` places (0..kMaxDecimals),
+/// correctly rounded from the exact float (ties to even), e.g. 0.5f, 3 -> "0.500". NaN is written
+/// "nan", infinities "inf"/"-inf", finite values with |value| * 10^decimals >= 2^64 "ovf"/"-ovf".
+/// `out` must hold kMaxFixedChars characters.
+constexpr std::size_t format_fixed(char* out, float value, unsigned decimals) {
+    decimals = decimals > kMaxDecimals ? kMaxDecimals : decimals;
+    const FloatParts parts = decompose(value);
+    if (parts.kind == FloatKind::NaN) {
+        return detail::copy_text(out, "nan");
+    }
+    if (parts.kind == FloatKind::Infinite) {
+        return detail::copy_text(out, parts.negative ? "-inf" : "inf");
+    }
+    const std::size_t n =
+        detail::format_binary_fixed(out, parts.negative, parts.mantissa, parts.exp2, decimals);
+    if (n == 0U) {
+        return detail::copy_text(out, parts.negative ? "-ovf" : "ovf");
+    }
+    return n;
+}
+
+/// Writes the Q30 fixed-point value `q30` / 2^30 with exactly `decimals` places (0..kMaxDecimals),
+/// correctly rounded (ties to even), e.g. 1 << 30, 7 -> "1.0000000". Exact for every int32_t.
+/// `out` must hold kMaxFixedChars characters.
+constexpr std::size_t format_q30(char* out, std::int32_t q30, unsigned decimals) {
+    decimals = decimals > kMaxDecimals ? kMaxDecimals : decimals;
+    const bool negative = q30 < 0;
+    // Magnitude in unsigned arithmetic so INT32_MIN does not overflow.
+    const std::uint64_t magnitude =
+        negative ? (~static_cast<std::uint64_t>(static_cast<std::int64_t>(q30)) + 1U)
+                 : static_cast<std::uint64_t>(q30);
+    return detail::format_binary_fixed(out, negative, magnitude, -30, decimals);
 }
 
 } // namespace protocol

@@ -1,0 +1,273 @@
+#pragma once
+// Line-based command interface on UART RX, fed one byte at a time. A line ends at CR or LF
+// (CRLF gives one line: the empty line between is ignored). Bytes are bounded by a fixed
+// buffer: an over-long line is discarded up to its newline and reported once as LineTooLong.
+// Backspace/DEL erase, TAB is a space, words are case-insensitive; any other control or
+// non-ASCII byte makes the line fail with NonPrintable. Every line produces at most one event,
+// and the parser is ready for the next line after any input (no state survives a newline).
+#include <cstddef>
+#include <cstdint>
+
+#include "firmware/app/command_types.hpp"
+#include "hal/result.hpp"
+
+namespace app {
+
+inline constexpr std::size_t kCommandLineCapacity = 64;
+
+namespace detail {
+
+struct Token {
+    const char* text;
+    std::size_t n;
+};
+
+constexpr bool token_is(const Token& t, const char* word) {
+    std::size_t i = 0;
+    for (; i < t.n; ++i) {
+        if (word[i] == '\0' || word[i] != t.text[i]) {
+            return false;
+        }
+    }
+    return word[i] == '\0';
+}
+
+constexpr CommandError number_error(NumberError e) {
+    return e == NumberError::OutOfRange ? CommandError::NumberOutOfRange
+                                        : CommandError::InvalidNumber;
+}
+
+constexpr bool parse_euler(const Token& t, EulerSequence& out) {
+    if (t.n != 3U) {
+        return false;
+    }
+    for (std::size_t i = 0; i < 3U; ++i) {
+        const char c = t.text[i];
+        if (c != 'x' && c != 'y' && c != 'z') {
+            return false;
+        }
+        if (i > 0U && c == t.text[i - 1U]) {
+            return false; // a repeated axis in a row is no rotation sequence
+        }
+        out.axes[i] = c;
+    }
+    out.axes[3] = '\0';
+    return true;
+}
+
+} // namespace detail
+
+/// Parses one complete line (no terminator; lower-case ASCII expected, spaces between words).
+constexpr hal::Result<Command, CommandError> parse_command_line(const char* line, std::size_t n) {
+    detail::Token tokens[3] = {};
+    std::size_t count = 0;
+    std::size_t i = 0;
+    while (i < n) {
+        if (line[i] == ' ') {
+            ++i;
+            continue;
+        }
+        const std::size_t start = i;
+        while (i < n && line[i] != ' ') {
+            ++i;
+        }
+        if (count == 3U) {
+            return hal::Err{CommandError::TooManyArguments};
+        }
+        tokens[count++] = {line + start, i - start};
+    }
+    Command c{CommandKind::Help, protocol::OutputMode::Text, FilterChoice::Classic, {0, 0}, 0,
+              false, {{'\0', '\0', '\0', '\0'}}};
+    if (count == 0U) {
+        return hal::Err{CommandError::UnknownCommand};
+    }
+    const detail::Token& word = tokens[0];
+    const detail::Token& arg = tokens[1];
+    const bool has_arg = count >= 2U;
+    // Commands without an argument.
+    const struct {
+        const char* name;
+        CommandKind kind;
+    } plain[] = {{"help", CommandKind::Help}, {"?", CommandKind::Help},
+                 {"status", CommandKind::Status}, {"reset", CommandKind::Reset}};
+    for (const auto& p : plain) {
+        if (detail::token_is(word, p.name)) {
+            if (has_arg) {
+                return hal::Err{CommandError::TooManyArguments};
+            }
+            c.kind = p.kind;
+            return c;
+        }
+    }
+    if (count > 2U) {
+        return hal::Err{CommandError::TooManyArguments};
+    }
+    if (detail::token_is(word, "cal") || detail::token_is(word, "calibrate")) {
+        c.kind = CommandKind::Calibrate;
+        if (has_arg) {
+            const UintParse u = parse_uint(arg.text, arg.n, 1U, 1000000U);
+            if (!u.ok) {
+                return hal::Err{detail::number_error(u.error)};
+            }
+            c.count = u.value;
+        }
+        return c;
+    }
+    const bool takes_arg = detail::token_is(word, "mode") || detail::token_is(word, "rate") ||
+                           detail::token_is(word, "div") || detail::token_is(word, "divider") ||
+                           detail::token_is(word, "filter") || detail::token_is(word, "beta") ||
+                           detail::token_is(word, "euler");
+    if (!takes_arg) {
+        return hal::Err{CommandError::UnknownCommand};
+    }
+    if (!has_arg) {
+        return hal::Err{CommandError::MissingArgument};
+    }
+    if (detail::token_is(word, "mode")) {
+        c.kind = CommandKind::SetMode;
+        if (detail::token_is(arg, "text")) {
+            c.mode = protocol::OutputMode::Text;
+        } else if (detail::token_is(arg, "binary")) {
+            c.mode = protocol::OutputMode::Binary;
+        } else {
+            return hal::Err{CommandError::UnknownMode};
+        }
+        return c;
+    }
+    if (detail::token_is(word, "filter")) {
+        c.kind = CommandKind::SetFilter;
+        const FilterChoice all[] = {FilterChoice::Classic, FilterChoice::Robust,
+                                    FilterChoice::ClassicFixed, FilterChoice::RobustFixed};
+        for (FilterChoice f : all) {
+            if (detail::token_is(arg, to_string(f))) {
+                c.filter = f;
+                return c;
+            }
+        }
+        return hal::Err{CommandError::UnknownFilter};
+    }
+    if (detail::token_is(word, "euler")) {
+        c.kind = CommandKind::SetEuler;
+        if (detail::token_is(arg, "off")) {
+            return c;
+        }
+        if (!detail::parse_euler(arg, c.euler)) {
+            return hal::Err{CommandError::InvalidEulerSequence};
+        }
+        c.euler_enabled = true;
+        return c;
+    }
+    if (detail::token_is(word, "div") || detail::token_is(word, "divider")) {
+        c.kind = CommandKind::SetDivider;
+        const UintParse u = parse_uint(arg.text, arg.n, 1U, 65535U);
+        if (!u.ok) {
+            return hal::Err{detail::number_error(u.error)};
+        }
+        c.count = u.value;
+        return c;
+    }
+    // rate / beta: decimal numbers.
+    const DecimalParse d = parse_decimal(arg.text, arg.n);
+    if (!d.ok) {
+        return hal::Err{detail::number_error(d.error)};
+    }
+    c.number = d.value;
+    if (detail::token_is(word, "rate")) {
+        c.kind = CommandKind::SetRateHz;
+        if (d.value.to_milli() <= 0) { // below 0.5 mHz rounds to 0: no usable rate
+            return hal::Err{CommandError::NumberOutOfRange};
+        }
+        return c;
+    }
+    c.kind = CommandKind::SetBeta;
+    if (d.value.mantissa < 0) {
+        return hal::Err{CommandError::NumberOutOfRange};
+    }
+    return c;
+}
+
+/// What one fed byte produced: nothing yet, a command, or an error for the finished line.
+struct ParseEvent {
+    enum class Kind : std::uint8_t { None, Command, Error };
+    Kind kind;
+    Command command; ///< when kind == Command
+    CommandError error; ///< when kind == Error
+};
+
+class CommandParser {
+  public:
+    /// Feeds one received byte; returns an event when the byte ended a non-empty line.
+    constexpr ParseEvent feed(std::uint8_t byte) {
+        if (byte == '\r' || byte == '\n') {
+            return end_line();
+        }
+        if (overflow_) {
+            return none();
+        }
+        if (byte == 0x08U || byte == 0x7FU) { // backspace / DEL: erase the last character
+            if (len_ > 0U) {
+                --len_;
+            }
+            return none();
+        }
+        char c = static_cast<char>(byte);
+        if (byte == '\t') {
+            c = ' ';
+        } else if (byte < 0x20U || byte > 0x7EU) {
+            bad_byte_ = true;
+            return none();
+        } else if (c >= 'A' && c <= 'Z') {
+            c = static_cast<char>(c - 'A' + 'a');
+        }
+        if (len_ == kCommandLineCapacity) {
+            overflow_ = true;
+            return none();
+        }
+        line_[len_++] = c;
+        return none();
+    }
+
+    /// Drops any partial line (e.g. on a mode change or a UART error).
+    constexpr void clear() {
+        len_ = 0;
+        overflow_ = false;
+        bad_byte_ = false;
+    }
+
+  private:
+    static constexpr ParseEvent none() {
+        return ParseEvent{ParseEvent::Kind::None, {}, CommandError::UnknownCommand};
+    }
+
+    constexpr ParseEvent end_line() {
+        const bool overflow = overflow_;
+        const bool bad = bad_byte_;
+        std::size_t n = len_;
+        clear();
+        if (overflow) {
+            return ParseEvent{ParseEvent::Kind::Error, {}, CommandError::LineTooLong};
+        }
+        if (bad) {
+            return ParseEvent{ParseEvent::Kind::Error, {}, CommandError::NonPrintable};
+        }
+        std::size_t first = 0;
+        while (first < n && line_[first] == ' ') {
+            ++first;
+        }
+        if (first == n) {
+            return none(); // empty or blank line (also the LF of a CRLF)
+        }
+        const auto r = parse_command_line(line_ + first, n - first);
+        if (!r.ok()) {
+            return ParseEvent{ParseEvent::Kind::Error, {}, r.error()};
+        }
+        return ParseEvent{ParseEvent::Kind::Command, r.value(), CommandError::UnknownCommand};
+    }
+
+    char line_[kCommandLineCapacity] = {};
+    std::size_t len_ = 0;
+    bool overflow_ = false;
+    bool bad_byte_ = false;
+};
+
+} // namespace app

@@ -1,0 +1,98 @@
+#pragma once
+// The UART command set (docs/protocol.md, "Commands"): what a parsed line means, and what was
+// wrong with a line that did not parse. Plain values, no heap; names for replies.
+#include <cstdint>
+
+#include "firmware/app/command_number.hpp"
+#include "firmware/protocol/output_mode.hpp"
+
+namespace app {
+
+enum class CommandKind : std::uint8_t {
+    Help,       ///< `help`: list the commands
+    Status,     ///< `status`: report mode, rate, filter, counters
+    Reset,      ///< `reset`: restart the filter (and counters)
+    Calibrate,  ///< `cal [SAMPLES]`: start gyro calibration (count 0 = the default length)
+    SetMode,    ///< `mode text|binary`
+    SetRateHz,  ///< `rate HZ`: output rate in Hz (decimal); the app derives the divider
+    SetDivider, ///< `div N`: send every N-th sample (1..65535)
+    SetFilter,  ///< `filter classic|robust|classic-fixed|robust-fixed`
+    SetBeta,    ///< `beta B`: filter gain (decimal >= 0; the filter validates its own range)
+    SetEuler,   ///< `euler off|SEQ`: Euler columns in text mode, SEQ e.g. zyx
+};
+
+enum class FilterChoice : std::uint8_t { Classic, Robust, ClassicFixed, RobustFixed };
+
+/// Euler angle sequence as three axis letters ('x', 'y', 'z'), NUL-terminated, e.g. "zyx"
+/// (first rotation about z): any of the 6 Tait-Bryan or 6 proper Euler sequences.
+struct EulerSequence {
+    char axes[4];
+};
+
+/// A parsed command; only the fields named by `kind` are meaningful (others are zero).
+struct Command {
+    CommandKind kind;
+    protocol::OutputMode mode;   ///< SetMode
+    FilterChoice filter;         ///< SetFilter
+    Decimal number;              ///< SetRateHz (Hz), SetBeta
+    std::uint32_t count;         ///< SetDivider (divider), Calibrate (samples, 0 = default)
+    bool euler_enabled;          ///< SetEuler
+    EulerSequence euler;         ///< SetEuler when enabled
+};
+
+enum class CommandError : std::uint8_t {
+    UnknownCommand,
+    MissingArgument,
+    TooManyArguments,
+    InvalidNumber,       ///< not a number of the expected form
+    NumberOutOfRange,    ///< too many digits, zero rate or divider, negative gain, ...
+    UnknownMode,         ///< not text|binary
+    UnknownFilter,       ///< not classic|robust|classic-fixed|robust-fixed
+    InvalidEulerSequence,///< not off or three axes with no axis twice in a row
+    LineTooLong,         ///< the line overflowed the buffer; discarded up to its newline
+    NonPrintable,        ///< a control or non-ASCII byte in the line
+};
+
+/// One-line reply text for an error (ASCII, no newline).
+constexpr const char* to_string(CommandError e) {
+    switch (e) {
+    case CommandError::UnknownCommand: return "unknown command (try: help)";
+    case CommandError::MissingArgument: return "missing argument";
+    case CommandError::TooManyArguments: return "too many arguments";
+    case CommandError::InvalidNumber: return "invalid number";
+    case CommandError::NumberOutOfRange: return "number out of range";
+    case CommandError::UnknownMode: return "unknown mode (text|binary)";
+    case CommandError::UnknownFilter:
+        return "unknown filter (classic|robust|classic-fixed|robust-fixed)";
+    case CommandError::InvalidEulerSequence: return "invalid euler sequence (off|zyx|xyz|zxz|...)";
+    case CommandError::LineTooLong: return "line too long";
+    case CommandError::NonPrintable: return "non-printable byte in line";
+    }
+    return "error";
+}
+
+constexpr const char* to_string(FilterChoice f) {
+    switch (f) {
+    case FilterChoice::Classic: return "classic";
+    case FilterChoice::Robust: return "robust";
+    case FilterChoice::ClassicFixed: return "classic-fixed";
+    case FilterChoice::RobustFixed: return "robust-fixed";
+    }
+    return "?";
+}
+
+/// The `help` reply, one line per entry.
+inline constexpr const char* kCommandHelp[] = {
+    "help                 list commands",
+    "status               mode, rate, filter, counters",
+    "reset                restart the filter",
+    "cal [SAMPLES]        start gyro calibration (keep still)",
+    "mode text|binary     output mode",
+    "rate HZ              output rate in Hz (e.g. 50 or 12.5)",
+    "div N                output every N-th sample (1..65535)",
+    "filter NAME          classic|robust|classic-fixed|robust-fixed",
+    "beta B               filter gain (e.g. 0.041)",
+    "euler off|SEQ        Euler columns in text mode (e.g. zyx)",
+};
+
+} // namespace app

@@ -1,0 +1,64 @@
+#pragma once
+// Output rate decimation: send every N-th sample so the chosen mode fits the UART.
+// A UART byte in 8N1 framing costs 10 bit times (start bit, 8 data bits, stop bit), so a link
+// carries baud / 10 bytes per second and baud / (10 * bytes_per_frame) frames per second.
+// Pure integer arithmetic (no float, no division by zero: zero inputs are treated as 1).
+#include <cstdint>
+
+#include "firmware/protocol/binary_frame.hpp"
+#include "firmware/protocol/output_mode.hpp"
+#include "firmware/protocol/text_line.hpp"
+
+namespace protocol {
+
+inline constexpr std::uint32_t kBitsPerUartByte = 10;
+
+/// Worst-case bytes per output sample in `mode` (binary frames are fixed, text lines bounded).
+constexpr std::uint32_t bytes_per_sample(OutputMode mode, const TextOptions& text,
+                                         bool with_euler) {
+    return mode == OutputMode::Binary
+               ? static_cast<std::uint32_t>(kSampleFrameSize)
+               : static_cast<std::uint32_t>(max_text_line_length(text, with_euler));
+}
+
+/// Whole frames per second the link carries: floor(baud / (10 * bytes_per_frame)).
+constexpr std::uint32_t max_frames_per_second(std::uint32_t baud, std::uint32_t bytes_per_frame) {
+    const std::uint64_t bits = std::uint64_t{kBitsPerUartByte} * (bytes_per_frame == 0U ? 1U : bytes_per_frame);
+    return static_cast<std::uint32_t>(baud / bits);
+}
+
+/// Smallest divider N >= 1 such that one frame every N samples (sample period `period_us`) fits
+/// the link: 10 * bytes * 1e6 / (period_us * N) <= baud, i.e. N = ceil(10 * bytes * 1e6 /
+/// (baud * period_us)).
+constexpr std::uint32_t min_divider(std::uint32_t period_us, std::uint32_t baud,
+                                    std::uint32_t bytes_per_frame) {
+    const std::uint64_t need = std::uint64_t{kBitsPerUartByte} * bytes_per_frame * 1000000U;
+    const std::uint64_t have =
+        std::uint64_t{baud == 0U ? 1U : baud} * (period_us == 0U ? 1U : period_us);
+    const std::uint64_t n = (need + have - 1U) / have;
+    if (n > 0xFFFFFFFFU) {
+        return 0xFFFFFFFFU;
+    }
+    return n < 1U ? 1U : static_cast<std::uint32_t>(n);
+}
+
+/// Divider that gives the output rate nearest `output_mhz` (millihertz) from samples every
+/// `period_us`: round(1e9 / (period_us * output_mhz)), at least 1.
+constexpr std::uint32_t divider_for_rate(std::uint32_t period_us, std::uint64_t output_mhz) {
+    const std::uint64_t denom =
+        std::uint64_t{period_us == 0U ? 1U : period_us} * (output_mhz == 0U ? 1U : output_mhz);
+    const std::uint64_t n = (2000000000ULL / denom + 1U) / 2U; // round half up
+    if (n > 0xFFFFFFFFU) {
+        return 0xFFFFFFFFU;
+    }
+    return n < 1U ? 1U : static_cast<std::uint32_t>(n);
+}
+
+/// The divider to use: the requested one, raised to min_divider when the link cannot carry it.
+constexpr std::uint32_t choose_divider(std::uint32_t requested, std::uint32_t period_us,
+                                       std::uint32_t baud, std::uint32_t bytes_per_frame) {
+    const std::uint32_t floor_div = min_divider(period_us, baud, bytes_per_frame);
+    return requested < floor_div ? floor_div : requested;
+}
+
+} // namespace protocol

@@ -1,0 +1,117 @@
+#pragma once
+// Text output mode: one CSV line per sample, readable in a serial terminal and by serial
+// plotters, no printf (firmware/protocol/format.hpp):
+//   sequence,time_us,qw,qx,qy,qz[,e1_deg,e2_deg,e3_deg],flags\r\n
+// e.g. "42,420000,0.9999997,-0.0001234,0.0007000,0.0000000,0\r\n". Quaternion components are
+// written from the same Q30 values binary mode sends, with a fixed number of decimals; flags in
+// decimal. Euler angles are optional and passed in by the caller in degrees, in whatever
+// sequence it chose (it names the sequence in the header line); this encoder does no rotation
+// maths. Lines that are not samples (header, replies, status) start with '#'.
+#include <cstddef>
+#include <cstdint>
+
+#include "firmware/protocol/format.hpp"
+#include "firmware/protocol/sample.hpp"
+
+namespace protocol {
+
+struct TextOptions {
+    std::uint8_t quat_decimals = 7;  ///< 1..9 (clamped); 7 resolves 1e-7, about a float's ulp at 1
+    std::uint8_t euler_decimals = 2; ///< 0..3 (clamped)
+};
+
+/// Three Euler angles in degrees, in the order of the caller's rotation sequence.
+struct EulerDeg {
+    float first;
+    float second;
+    float third;
+};
+
+/// Euler angles beyond +-kMaxEulerDeg (or not finite) are written "nan": angles from a
+/// quaternion never are, and the bound keeps the line length bounded.
+inline constexpr float kMaxEulerDeg = 360.0f;
+
+namespace detail {
+constexpr unsigned clamp_quat_decimals(unsigned d) { return d < 1U ? 1U : (d > 9U ? 9U : d); }
+constexpr unsigned clamp_euler_decimals(unsigned d) { return d > 3U ? 3U : d; }
+} // namespace detail
+
+/// Longest line encode_text_line can write with these options (CRLF included): 10-digit sequence
+/// and time, "-2." + decimals per component, "-360." + decimals per angle, 3-digit flags.
+constexpr std::size_t max_text_line_length(const TextOptions& options, bool with_euler) {
+    const std::size_t quat = 3U + detail::clamp_quat_decimals(options.quat_decimals);
+    const unsigned ed = detail::clamp_euler_decimals(options.euler_decimals);
+    const std::size_t angle = 4U + (ed > 0U ? 1U + ed : 0U);
+    std::size_t n = 10U + 1U + 10U + 1U + 4U * (quat + 1U) + 3U + 2U;
+    if (with_euler) {
+        n += 3U * (angle + 1U);
+    }
+    return n;
+}
+
+/// Buffer size that holds any text line (largest options, Euler angles included).
+inline constexpr std::size_t kMaxTextLine = max_text_line_length(TextOptions{9, 3}, true);
+
+/// Writes one sample line. `euler` may be nullptr (no angle columns). Returns the length.
+constexpr std::size_t encode_text_line(const Sample& s, const TextOptions& options,
+                                       const EulerDeg* euler, char (&out)[kMaxTextLine]) {
+    const unsigned qd = detail::clamp_quat_decimals(options.quat_decimals);
+    std::size_t n = format_u64(out, s.sequence);
+    out[n++] = ',';
+    n += format_u64(out + n, s.time_us);
+    for (std::size_t i = 0; i < 4U; ++i) {
+        out[n++] = ',';
+        n += format_q30(out + n, s.quat_q30[i], qd);
+    }
+    if (euler != nullptr) {
+        const unsigned ed = detail::clamp_euler_decimals(options.euler_decimals);
+        const float angles[3] = {euler->first, euler->second, euler->third};
+        for (float a : angles) {
+            out[n++] = ',';
+            if (a >= -kMaxEulerDeg && a <= kMaxEulerDeg) { // false for NaN
+                n += format_fixed(out + n, a, ed);
+            } else {
+                n += detail::copy_text(out + n, "nan");
+            }
+        }
+    }
+    out[n++] = ',';
+    n += format_u64(out + n, s.flags);
+    out[n++] = '\r';
+    out[n++] = '\n';
+    return n;
+}
+
+/// Writes "# " + text + "\r\n" (replies and status in text mode). Control characters in `text`
+/// become spaces, so a message can never be mistaken for a sample line; text is truncated to
+/// fit kMaxTextLine. Returns the length.
+constexpr std::size_t encode_text_message(const char* text, std::size_t n,
+                                          char (&out)[kMaxTextLine]) {
+    std::size_t len = 0;
+    out[len++] = '#';
+    out[len++] = ' ';
+    for (std::size_t i = 0; i < n && len < kMaxTextLine - 2U; ++i) {
+        const auto c = static_cast<unsigned char>(text[i]);
+        out[len++] = (c < 0x20U || c >= 0x7FU) ? ' ' : text[i];
+    }
+    out[len++] = '\r';
+    out[len++] = '\n';
+    return len;
+}
+
+/// Writes the column header "# seq,t_us,qw,qx,qy,qz[,A_deg,B_deg,C_deg],flags\r\n" where A, B,
+/// C are the three characters of `euler_sequence` (e.g. "zyx"), or no angle columns if nullptr.
+constexpr std::size_t encode_text_header(const char* euler_sequence, char (&out)[kMaxTextLine]) {
+    std::size_t n = detail::copy_text(out, "# seq,t_us,qw,qx,qy,qz");
+    if (euler_sequence != nullptr) {
+        for (std::size_t i = 0; i < 3U && euler_sequence[i] != '\0'; ++i) {
+            out[n++] = ',';
+            out[n++] = euler_sequence[i];
+            n += detail::copy_text(out + n, "_deg");
+        }
+    }
+    n += detail::copy_text(out + n, ",flags\r\n");
+    return n;
+}
+
+} // namespace protocol

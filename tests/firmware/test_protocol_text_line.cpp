@@ -1,0 +1,99 @@
+// Text output lines (firmware/protocol/text_line.hpp) against strings written out by hand.
+#include <cstdint>
+#include <limits>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "firmware/protocol/output.hpp"
+#include "firmware/protocol/text_line.hpp"
+
+namespace {
+
+std::string line(const protocol::Sample& s, const protocol::TextOptions& o,
+                 const protocol::EulerDeg* e) {
+    char buf[protocol::kMaxTextLine] = {};
+    return {buf, protocol::encode_text_line(s, o, e, buf)};
+}
+
+const protocol::Sample kSample{42, 420000, {1 << 30, 0, -(1 << 29), 1 << 28}, 0};
+
+TEST(TextLine, WritesSequenceTimeQuaternionAndFlagsAsCsv) {
+    EXPECT_EQ(line(kSample, {}, nullptr),
+              "42,420000,1.0000000,0.0000000,-0.5000000,0.2500000,0\r\n");
+}
+
+TEST(TextLine, RoundsQ30ToTheChosenDecimals) {
+    const protocol::Sample s{0, 1, {107374180, -107374180, 1, 5}, 0x25};
+    // 107374180 / 2^30 = 0.1 - 2.4 / 2^30 = 0.09999999776...
+    EXPECT_EQ(line(s, {7, 2}, nullptr), "0,1,0.1000000,-0.1000000,0.0000000,0.0000000,37\r\n");
+    EXPECT_EQ(line(s, {9, 2}, nullptr),
+              "0,1,0.099999998,-0.099999998,0.000000001,0.000000005,37\r\n");
+    EXPECT_EQ(line(s, {3, 2}, nullptr), "0,1,0.100,-0.100,0.000,0.000,37\r\n");
+}
+
+TEST(TextLine, AppendsEulerAnglesPassedInByTheCaller) {
+    const protocol::EulerDeg e{10.0f, -45.5f, 180.0f};
+    EXPECT_EQ(line(kSample, {7, 2}, &e),
+              "42,420000,1.0000000,0.0000000,-0.5000000,0.2500000,10.00,-45.50,180.00,0\r\n");
+    EXPECT_EQ(line(kSample, {7, 0}, &e),
+              "42,420000,1.0000000,0.0000000,-0.5000000,0.2500000,10,-46,180,0\r\n"); // -45.5 -> even
+}
+
+TEST(TextLine, WritesNanForAnglesThatAreNotFiniteOrBeyond360) {
+    const protocol::EulerDeg e{std::numeric_limits<float>::quiet_NaN(), 400.0f, -360.0f};
+    EXPECT_EQ(line(kSample, {7, 1}, &e),
+              "42,420000,1.0000000,0.0000000,-0.5000000,0.2500000,nan,nan,-360.0,0\r\n");
+}
+
+TEST(TextLine, NeverExceedsTheStatedMaximumLength) {
+    const protocol::Sample worst{0xFFFFFFFFU, 0xFFFFFFFFU,
+                                 {std::numeric_limits<std::int32_t>::min(),
+                                  std::numeric_limits<std::int32_t>::min(),
+                                  std::numeric_limits<std::int32_t>::min(),
+                                  std::numeric_limits<std::int32_t>::min()},
+                                 0xFF};
+    const protocol::EulerDeg e{-360.0f, -359.999f, -123.456f};
+    for (std::uint8_t qd = 0; qd <= 12; ++qd) {
+        for (std::uint8_t ed = 0; ed <= 5; ++ed) {
+            const protocol::TextOptions o{qd, ed};
+            EXPECT_EQ(line(worst, o, &e).size(), protocol::max_text_line_length(o, true));
+            EXPECT_EQ(line(worst, o, nullptr).size(), protocol::max_text_line_length(o, false));
+        }
+    }
+    EXPECT_EQ(protocol::max_text_line_length({}, false), 71U);
+    EXPECT_EQ(protocol::max_text_line_length({}, true), 95U);
+}
+
+TEST(TextMessage, StartsWithHashAndBlanksControlCharacters) {
+    char buf[protocol::kMaxTextLine] = {};
+    const std::string text = "ok\r\n1,2,3";
+    EXPECT_EQ(std::string(buf, protocol::encode_text_message(text.data(), text.size(), buf)),
+              "# ok  1,2,3\r\n");
+    const std::string long_text(300, 'x');
+    const std::size_t n = protocol::encode_text_message(long_text.data(), long_text.size(), buf);
+    EXPECT_EQ(n, protocol::kMaxTextLine);
+    EXPECT_EQ(std::string(buf + n - 2, 2), "\r\n");
+}
+
+TEST(TextHeader, NamesTheEulerColumnsAfterTheSequence) {
+    char buf[protocol::kMaxTextLine] = {};
+    EXPECT_EQ(std::string(buf, protocol::encode_text_header("zyx", buf)),
+              "# seq,t_us,qw,qx,qy,qz,z_deg,y_deg,x_deg,flags\r\n");
+    EXPECT_EQ(std::string(buf, protocol::encode_text_header(nullptr, buf)),
+              "# seq,t_us,qw,qx,qy,qz,flags\r\n");
+}
+
+TEST(EncodeOutput, GivesTheSameBytesAsTheModeSpecificEncoders) {
+    std::uint8_t out[protocol::kMaxOutputBytes] = {};
+    std::size_t n = protocol::encode_output(protocol::OutputMode::Text, kSample, {}, nullptr, out);
+    EXPECT_EQ(std::string(reinterpret_cast<const char*>(out), n), line(kSample, {}, nullptr));
+    n = protocol::encode_output(protocol::OutputMode::Binary, kSample, {}, nullptr, out);
+    std::uint8_t frame[protocol::kSampleFrameSize] = {};
+    ASSERT_EQ(n, protocol::encode_sample_frame(kSample, frame));
+    EXPECT_EQ(std::string(out, out + n), std::string(frame, frame + n));
+    n = protocol::encode_message(protocol::OutputMode::Text, "hi", 2, out);
+    EXPECT_EQ(std::string(out, out + n), "# hi\r\n");
+}
+
+} // namespace
