@@ -1,0 +1,19 @@
+#!/usr/bin/env bash
+# The README's test command: installs what is missing, then configures, builds and tests every
+# preset (host unit tests, sanitizers, release build with benchmarks, both real-board images and
+# the emulated images under QEMU). Stops at the first failing preset.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash toolchain/setup.sh
+
+presets=(host host-sanitize host-release
+         stm32f411-blackpill stm32f103-bluepill
+         qemu-netduinoplus2 qemu-stm32vldiscovery qemu-stm32vldiscovery-armv6m)
+if [ $# -gt 0 ]; then
+    presets=("$@")
+fi
+for preset in "${presets[@]}"; do
+    echo "==== ${preset}"
+    cmake --workflow --preset "${preset}"
+done
+echo "==== all presets passed: ${presets[*]}"
