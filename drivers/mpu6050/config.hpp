@@ -1,0 +1,155 @@
+#pragma once
+// Driver configuration in natural units, and the register table derived from it at compile time
+// ({register, set bits, clear bits}, PX4 style): written during bring-up, read back, and
+// re-checked periodically to find a silent sensor reset.
+#include <array>
+#include <cstdint>
+
+#include "drivers/mpu6050/convert.hpp"
+#include "drivers/mpu6050/family.hpp"
+#include "drivers/mpu6050/registers.hpp"
+#include "drivers/mpu6050/sample.hpp"
+
+namespace mpu6050 {
+
+/// DLPF_CFG bandwidths in Hz (RM §4.3 table, gyro column), index = DLPF_CFG 0..6.
+inline constexpr std::uint16_t DLPF_GYRO_BANDWIDTH_HZ[7] = {256, 188, 98, 42, 20, 10, 5};
+
+inline constexpr std::uint8_t DLPF_AUTO = 0xFF;
+
+struct InterruptConfig {
+    bool data_ready = false;  ///< INT_ENABLE.DATA_RDY_EN
+    bool active_low = false;  ///< INT_PIN_CFG.INT_LEVEL
+    bool open_drain = false;  ///< INT_PIN_CFG.INT_OPEN
+    bool latched = true;      ///< INT_PIN_CFG.LATCH_INT_EN (else a 50 us pulse)
+    bool any_read_clears = false; ///< INT_PIN_CFG.INT_RD_CLEAR (else only an INT_STATUS read)
+};
+
+struct Config {
+    std::uint8_t address = I2C_ADDRESS_AD0_LOW;
+    GyroRange gyro_range = GyroRange::Dps500;
+    AccelRange accel_range = AccelRange::G4;
+    std::uint16_t sample_rate_hz = 200;    ///< requested; the achievable rate is reported
+    std::uint8_t dlpf_cfg = DLPF_AUTO;     ///< 0..6, or DLPF_AUTO: bandwidth <= rate / 2
+    InterruptConfig interrupt{};
+    bool fifo = false;                     ///< FIFO mode (accel + temp + gyro packets)
+    AxisRemap remap = AxisRemap::identity();
+    AcceptSet accept = AcceptSet::mpu6050_family();
+    std::uint8_t probe_attempts = 5;       ///< WHO_AM_I reads, 10 ms apart
+    std::uint8_t boot_attempts = 5;        ///< whole bring-up retries (ArduPilot: 5)
+    std::uint16_t reinit_after_failures = 10; ///< consecutive failed reads before re-init (PX4)
+    std::uint16_t check_every_reads = 50;  ///< one table entry re-checked every N sample reads
+};
+
+/// DLPF_CFG for a rate: the widest bandwidth not above half the sample rate (common practice,
+/// mpu6050.md "DLPF_CFG and rates"); 6 (5 Hz) for very low rates.
+constexpr std::uint8_t dlpf_for_rate(std::uint16_t rate_hz) {
+    for (std::uint8_t cfg = 1; cfg < 7; ++cfg) {
+        if (2u * DLPF_GYRO_BANDWIDTH_HZ[cfg] <= rate_hz) {
+            return cfg;
+        }
+    }
+    return 6;
+}
+
+constexpr std::uint8_t effective_dlpf(const Config& c) {
+    return c.dlpf_cfg == DLPF_AUTO ? dlpf_for_rate(c.sample_rate_hz) : c.dlpf_cfg;
+}
+
+/// Gyro output rate for a DLPF setting: 8 kHz with DLPF_CFG 0 or 7, else 1 kHz (RM §4.2).
+constexpr std::uint32_t gyro_output_rate_hz(std::uint8_t dlpf_cfg) {
+    return (dlpf_cfg == 0 || dlpf_cfg == 7) ? 8000u : 1000u;
+}
+
+/// SMPLRT_DIV = round(output rate / requested rate) - 1, clamped to 0..255 (RM §4.2:
+/// sample rate = gyro output rate / (1 + SMPLRT_DIV)).
+constexpr std::uint8_t smplrt_div_for(std::uint16_t rate_hz, std::uint8_t dlpf_cfg) {
+    const std::uint32_t out = gyro_output_rate_hz(dlpf_cfg);
+    if (rate_hz == 0) {
+        return 255;
+    }
+    const std::uint32_t ratio = (out + rate_hz / 2u) / rate_hz;
+    return static_cast<std::uint8_t>(ratio == 0 ? 0 : (ratio - 1 > 255 ? 255 : ratio - 1));
+}
+
+/// The sample rate the chip will really run at, in Hz.
+constexpr float achieved_rate_hz(const Config& c) {
+    const std::uint8_t dlpf = effective_dlpf(c);
+    return static_cast<float>(gyro_output_rate_hz(dlpf)) /
+           static_cast<float>(1u + smplrt_div_for(c.sample_rate_hz, dlpf));
+}
+
+/// FIFO packet sources and size: accel 6 + temp 2 + gyro 6 = 14 bytes, the sample block order.
+inline constexpr std::uint8_t FIFO_SOURCES = fifo_en::ACCEL_FIFO_EN | fifo_en::TEMP_FIFO_EN |
+                                             fifo_en::XG_FIFO_EN | fifo_en::YG_FIFO_EN |
+                                             fifo_en::ZG_FIFO_EN;
+inline constexpr std::uint8_t FIFO_PACKET_BYTES = 14;
+
+struct RegisterSetting {
+    Reg reg;
+    std::uint8_t set;   ///< bits that must read 1 (also the value written)
+    std::uint8_t clear; ///< bits that must read 0
+    [[nodiscard]] constexpr bool matches(std::uint8_t value) const {
+        return (value & set) == set && (value & clear) == 0;
+    }
+};
+
+inline constexpr std::size_t REGISTER_TABLE_SIZE = 10;
+using RegisterTable = std::array<RegisterSetting, REGISTER_TABLE_SIZE>;
+
+/// Table indices with a fixed meaning during bring-up.
+inline constexpr std::size_t TABLE_PWR_MGMT_1 = 0;
+inline constexpr std::size_t TABLE_PWR_MGMT_2 = 1;
+inline constexpr std::size_t TABLE_FIRST_CONFIG = 2; ///< CONFIG .. INT_ENABLE written in order
+inline constexpr std::size_t TABLE_LAST_CONFIG = 7;
+inline constexpr std::size_t TABLE_FIFO_EN = 8;
+inline constexpr std::size_t TABLE_USER_CTRL = 9;
+
+constexpr RegisterSetting full(Reg reg, std::uint8_t value) {
+    return RegisterSetting{reg, value, static_cast<std::uint8_t>(~value)};
+}
+
+constexpr RegisterTable make_register_table(const Config& c) {
+    const std::uint8_t dlpf = effective_dlpf(c);
+    const InterruptConfig& i = c.interrupt;
+    const auto pin = static_cast<std::uint8_t>(
+        (i.active_low ? int_pin_cfg::INT_LEVEL : 0) | (i.open_drain ? int_pin_cfg::INT_OPEN : 0) |
+        (i.latched ? int_pin_cfg::LATCH_INT_EN : 0) |
+        (i.any_read_clears ? int_pin_cfg::INT_RD_CLEAR : 0));
+    const auto enable = static_cast<std::uint8_t>(
+        (i.data_ready ? int_enable::DATA_RDY_EN : 0) | (c.fifo ? int_enable::FIFO_OFLOW_EN : 0));
+    return RegisterTable{{
+        // Awake, PLL with gyro X reference; DEVICE_RESET, SLEEP, CYCLE, TEMP_DIS clear.
+        full(Reg::PWR_MGMT_1, pwr_mgmt_1::CLKSEL_PLL_XGYRO),
+        full(Reg::PWR_MGMT_2, 0x00),
+        full(Reg::CONFIG, dlpf),
+        full(Reg::SMPLRT_DIV, smplrt_div_for(c.sample_rate_hz, dlpf)),
+        full(Reg::GYRO_CONFIG, static_cast<std::uint8_t>(static_cast<unsigned>(c.gyro_range)
+                                                         << gyro_config::FS_SEL_SHIFT)),
+        full(Reg::ACCEL_CONFIG, static_cast<std::uint8_t>(static_cast<unsigned>(c.accel_range)
+                                                          << accel_config::AFS_SEL_SHIFT)),
+        full(Reg::INT_PIN_CFG, pin),
+        full(Reg::INT_ENABLE, enable),
+        full(Reg::FIFO_EN, c.fifo ? FIFO_SOURCES : 0),
+        full(Reg::USER_CTRL, c.fifo ? user_ctrl::FIFO_EN : 0),
+    }};
+}
+
+/// A configuration the driver can apply: rate > 0, DLPF 0..6 or auto, a proper axis rotation.
+constexpr bool is_valid(const Config& c) {
+    return c.sample_rate_hz > 0 && c.address <= 0x7F &&
+           (c.dlpf_cfg == DLPF_AUTO || c.dlpf_cfg <= 6) && c.remap.is_rotation() &&
+           c.probe_attempts > 0 && c.boot_attempts > 0 && c.reinit_after_failures > 0;
+}
+
+// The default configuration's table, checked at compile time.
+inline constexpr RegisterTable DEFAULT_TABLE = make_register_table(Config{});
+static_assert(DEFAULT_TABLE[TABLE_PWR_MGMT_1].reg == Reg::PWR_MGMT_1);
+static_assert(DEFAULT_TABLE[TABLE_FIRST_CONFIG].reg == Reg::CONFIG &&
+              DEFAULT_TABLE[TABLE_LAST_CONFIG].reg == Reg::INT_ENABLE);
+static_assert(DEFAULT_TABLE[TABLE_FIFO_EN].reg == Reg::FIFO_EN &&
+              DEFAULT_TABLE[TABLE_USER_CTRL].reg == Reg::USER_CTRL);
+static_assert(DEFAULT_TABLE[2].set == 2 && DEFAULT_TABLE[3].set == 4, "200 Hz: DLPF 2 (98 Hz), div 4");
+static_assert(is_valid(Config{}));
+
+} // namespace mpu6050

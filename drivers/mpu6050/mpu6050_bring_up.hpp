@@ -1,0 +1,150 @@
+#pragma once
+// Mpu6050::step(): the bring-up state machine of bring_up.hpp, one bus transaction per step.
+#include "drivers/mpu6050/mpu6050.hpp"
+
+namespace mpu6050 {
+
+template <class Bus, class Clock> BringUpStep Mpu6050<Bus, Clock>::step() {
+    switch (state_) {
+    case BringUpState::Idle:
+    case BringUpState::Failed: start_bring_up(); return pending(BringUpState::Probe, 0);
+    case BringUpState::Ready: return BringUpStep{BringUpStep::Kind::Done, 0, Error{ErrorCode::NotReady}};
+
+    case BringUpState::Probe: {
+        const auto p = probe_once();
+        if (p.ok()) {
+            return pending(BringUpState::Reset, 0);
+        }
+        if (health_.fatal || ++attempt_ >= config_.probe_attempts) {
+            return failed(p.error());
+        }
+        return pending(BringUpState::Probe, timing_.probe_retry_us);
+    }
+    case BringUpState::Reset:
+        if (const Status s = io_.write(Reg::PWR_MGMT_1, pwr_mgmt_1::DEVICE_RESET); !s.ok()) {
+            return failed(s);
+        }
+        reset_started_us_ = clock_.now_us();
+        return pending(BringUpState::WaitReset, timing_.reset_wait_us);
+    case BringUpState::WaitReset: {
+        // A device in reset may not answer: a failed poll is counted and polled again until the
+        // limit; only a good read of exactly 0x40 (asleep, reset done) ends the wait.
+        const auto v = io_.read(Reg::PWR_MGMT_1);
+        if (health_.fatal) {
+            return failed(v.error());
+        }
+        if (v.ok() && v.value() == RESET_VALUE_PWR_MGMT_1) {
+            return pending(BringUpState::PathReset, 0);
+        }
+        if (clock_.now_us() - reset_started_us_ >= timing_.reset_limit_us) {
+            return failed(Error{ErrorCode::ResetTimeout, hal::I2cError::AddressNack,
+                                addr(Reg::PWR_MGMT_1), v.ok() ? v.value() : std::uint8_t{0}});
+        }
+        return pending(BringUpState::WaitReset, timing_.reset_poll_us);
+    }
+    case BringUpState::PathReset: {
+        const auto all = static_cast<std::uint8_t>(signal_path_reset::GYRO_RESET |
+                                                   signal_path_reset::ACCEL_RESET |
+                                                   signal_path_reset::TEMP_RESET);
+        if (const Status s = io_.write(Reg::SIGNAL_PATH_RESET, all); !s.ok()) {
+            return failed(s);
+        }
+        return pending(BringUpState::Wake, timing_.path_reset_wait_us);
+    }
+    case BringUpState::Wake:
+        if (const Status s = io_.write(Reg::PWR_MGMT_1, table_[TABLE_PWR_MGMT_1].set); !s.ok()) {
+            return failed(s);
+        }
+        return pending(BringUpState::Power2, timing_.wake_wait_us);
+    case BringUpState::Power2:
+        if (const Status s = io_.write(Reg::PWR_MGMT_2, table_[TABLE_PWR_MGMT_2].set); !s.ok()) {
+            return failed(s);
+        }
+        index_ = TABLE_FIRST_CONFIG;
+        return pending(BringUpState::Configure, 0);
+    case BringUpState::Configure: {
+        const RegisterSetting& e = table_[index_];
+        if (const Status s = io_.write(e.reg, e.set); !s.ok()) {
+            return failed(s);
+        }
+        if (++index_ <= TABLE_LAST_CONFIG) {
+            return pending(BringUpState::Configure, 0);
+        }
+        index_ = 0;
+        return pending(have_offsets_ ? BringUpState::Offsets : BringUpState::Fifo, 0);
+    }
+    case BringUpState::Offsets:
+        if (const Status s = write_offsets(); !s.ok()) {
+            return failed(s);
+        }
+        index_ = 0;
+        return pending(BringUpState::Fifo, 0);
+    case BringUpState::Fifo: {
+        if (!config_.fifo) {
+            index_ = 0;
+            return pending(BringUpState::Verify, 0);
+        }
+        // FIFO_RESET only works while USER_CTRL.FIFO_EN is 0 (mpu6050.md "FIFO").
+        struct Write {
+            Reg reg;
+            std::uint8_t value;
+            std::uint32_t wait_us;
+        };
+        const Write sequence[5] = {
+            {Reg::USER_CTRL, 0, 0},
+            {Reg::FIFO_EN, 0, 0},
+            {Reg::USER_CTRL, user_ctrl::FIFO_RESET, timing_.fifo_reset_wait_us},
+            {Reg::FIFO_EN, table_[TABLE_FIFO_EN].set, 0},
+            {Reg::USER_CTRL, table_[TABLE_USER_CTRL].set, 0},
+        };
+        const Write& w = sequence[index_];
+        if (const Status s = io_.write(w.reg, w.value); !s.ok()) {
+            return failed(s);
+        }
+        if (++index_ < 5) {
+            return pending(BringUpState::Fifo, w.wait_us);
+        }
+        ++health_.fifo_resets;
+        index_ = 0;
+        return pending(BringUpState::Verify, 0);
+    }
+    case BringUpState::Verify: {
+        const RegisterSetting& e = table_[index_];
+        const auto v = io_.read(e.reg);
+        if (!v.ok()) {
+            return failed(v.error());
+        }
+        if (!e.matches(v.value())) {
+            ++health_.bad_registers;
+            return failed(Error{ErrorCode::ConfigMismatch, hal::I2cError::AddressNack, addr(e.reg),
+                                v.value()});
+        }
+        if (++index_ < REGISTER_TABLE_SIZE) {
+            return pending(BringUpState::Verify, 0);
+        }
+        return pending(have_offsets_ ? BringUpState::VerifyOffsets : BringUpState::Discard,
+                       have_offsets_ ? 0 : sample_period_us());
+    }
+    case BringUpState::VerifyOffsets:
+        if (const Status s = verify_offsets(); !s.ok()) {
+            return failed(s);
+        }
+        return pending(BringUpState::Discard, sample_period_us());
+    case BringUpState::Discard: {
+        // The first sample after wake is not trusted (mpu6050.md step 6): read and drop it.
+        std::uint8_t block[SAMPLE_BLOCK_BYTES];
+        if (const Status s = io_.read(Reg::ACCEL_XOUT_H, block, SAMPLE_BLOCK_BYTES); !s.ok()) {
+            return failed(s);
+        }
+        state_ = BringUpState::Ready;
+        ever_ready_ = true;
+        health_.consecutive_failures = 0;
+        reads_since_check_ = 0;
+        io_.clear_recovered();
+        return BringUpStep{BringUpStep::Kind::Done, 0, Error{ErrorCode::NotReady}};
+    }
+    }
+    return failed(Error{ErrorCode::NotReady});
+}
+
+} // namespace mpu6050

@@ -1,0 +1,82 @@
+#include "hal/host/replay_bus.hpp"
+
+#include <cstring>
+
+namespace hal::host {
+
+namespace {
+
+std::string describe_call(TraceOp op, std::uint8_t address, const std::uint8_t* tx,
+                          std::size_t ntx, std::size_t nrx) {
+    TraceRecord r;
+    r.op = op;
+    r.address = address;
+    r.tx.assign(tx, tx + ntx);
+    std::string text = format_record(r, false);
+    // format_record ends in "<rx> ok"; replace that tail by the read length.
+    text = text.substr(0, text.rfind(" - ok"));
+    if (op == TraceOp::WriteRead || op == TraceOp::Read) {
+        text += " (read " + std::to_string(nrx) + ")";
+    }
+    return text;
+}
+
+} // namespace
+
+ReplayBus::ReplayBus(std::vector<TraceRecord> records, std::string name)
+    : records_{std::move(records)}, name_{std::move(name)} {}
+
+I2cStatus ReplayBus::write(std::uint8_t address, const std::uint8_t* tx, std::size_t n) {
+    return replay(TraceOp::Write, address, tx, n, nullptr, 0);
+}
+
+I2cStatus ReplayBus::write_read(std::uint8_t address, const std::uint8_t* tx, std::size_t ntx,
+                                std::uint8_t* rx, std::size_t nrx) {
+    return replay(TraceOp::WriteRead, address, tx, ntx, rx, nrx);
+}
+
+I2cStatus ReplayBus::recover() { return replay(TraceOp::Recover, 0, nullptr, 0, nullptr, 0); }
+
+I2cStatus ReplayBus::replay(TraceOp op, std::uint8_t address, const std::uint8_t* tx,
+                            std::size_t ntx, std::uint8_t* rx, std::size_t nrx) {
+    if (rx != nullptr && nrx > 0) {
+        std::memset(rx, POISON, nrx);
+    }
+    if (mismatch_) {
+        return Err{I2cError::BusBusy};
+    }
+    const std::string actual = describe_call(op, address, tx, ntx, nrx);
+    if (next_ >= records_.size()) {
+        const long last = records_.empty() ? 0 : records_.back().line;
+        mismatch_ = name_ + ":" + std::to_string(last) +
+                    ": expected no more transactions after the last record, got `" + actual + "`";
+        return Err{I2cError::BusBusy};
+    }
+    const TraceRecord& expected = records_[next_];
+    bool same = expected.op == op && expected.status.kind != TraceStatus::Kind::Malformed &&
+                (op == TraceOp::Recover || expected.address == address) &&
+                expected.tx.size() == ntx &&
+                (ntx == 0 || std::memcmp(expected.tx.data(), tx, ntx) == 0);
+    // A successful read must deliver exactly the recorded number of bytes; a failed one may have
+    // recorded none.
+    if (same && (op == TraceOp::WriteRead || op == TraceOp::Read) &&
+        (expected.status.is_ok() || !expected.rx.empty())) {
+        same = expected.rx.size() == nrx;
+    }
+    if (!same) {
+        std::string wanted = format_record(expected, false);
+        mismatch_ = name_ + ":" + std::to_string(expected.line) + ": expected `" + wanted +
+                    "`, got `" + actual + "`";
+        return Err{I2cError::BusBusy};
+    }
+    ++next_;
+    if (!expected.status.is_ok()) {
+        return Err{expected.status.error};
+    }
+    if (nrx > 0) {
+        std::memcpy(rx, expected.rx.data(), nrx);
+    }
+    return {};
+}
+
+} // namespace hal::host

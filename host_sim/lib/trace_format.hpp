@@ -1,0 +1,34 @@
+#pragma once
+// Register trace text format, version 1 (docs/trace-format.md): parser and writer. The parser
+// never throws out or crashes on any input; the first problem is reported as
+// `file:line: what was expected, found ...`.
+#include <cstddef>
+#include <optional>
+#include <string>
+
+#include "hal/host/trace_record.hpp"
+
+namespace imu_sim {
+
+inline constexpr int TRACE_VERSION = 1;
+/// Largest byte field a trace line may carry (a full 1024-byte FIFO drain fits 4 times).
+inline constexpr std::size_t TRACE_MAX_BYTES = 4096;
+/// Longest accepted line, in characters.
+inline constexpr std::size_t TRACE_MAX_LINE = 2 * TRACE_MAX_BYTES + 1024;
+
+struct TraceParseResult {
+    std::optional<hal::host::Trace> trace; ///< set on success
+    std::string error;                     ///< `name:line: ...` on failure
+};
+
+/// Parses trace text; `name` is used in messages (usually the file path).
+TraceParseResult parse_trace(const std::string& text, const std::string& name);
+/// Reads and parses a trace file (plain or gzip'd).
+TraceParseResult load_trace(const std::string& path);
+
+/// The trace as text: header line, `@key: value` metadata, one line per record.
+std::string format_trace(const hal::host::Trace& trace);
+/// Writes format_trace() to `path`; on failure returns false and sets `error`.
+bool save_trace(const std::string& path, const hal::host::Trace& trace, std::string& error);
+
+} // namespace imu_sim
