@@ -4,7 +4,7 @@
 // these, so the float and fixed variants run the same algorithm (house style: one template).
 //   constant(v)      compile-time constant (fixed: rounded at compile time, no float at run time)
 //   normalize3/4     scale to unit length; returns false (values unchanged) for the zero vector
-//   valid(v)         false for NaN or infinity (float); always true for fixed point
+//   bounded(x,y,z,l) false for NaN, infinity or |v|^2 >= l (float); always true for fixed point
 // Exact square root for float (std::sqrt: vsqrt.f32 on the M4F with -fno-math-errno); the
 // fixed-point version uses the integer inverse square root of fusion/fixed/inv_sqrt.hpp on the
 // exact int64 sum of squares, so small vectors (a converged gradient of 1e-4) keep full precision.
@@ -23,8 +23,11 @@ template <>
 struct Arith<float> {
     static constexpr float constant(double v) { return static_cast<float>(v); }
     static constexpr float from_settings(float v) { return v; }
-    /// False for NaN and +-inf (|v| <= FLT_MAX fails for both; no library call).
-    static constexpr bool valid(float v) { return v <= 3.40282347e38f && v >= -3.40282347e38f; }
+    /// |v|^2 < limit2: false for NaN, +-inf and values whose square overflows (comparisons with
+    /// NaN are false), so one test per vector is the whole finiteness guard.
+    static constexpr bool bounded(float x, float y, float z, float limit2) {
+        return x * x + y * y + z * z < limit2;
+    }
     static bool normalize3(float& x, float& y, float& z) {
         const float n2 = x * x + y * y + z * z;
         if (!(n2 > 0.0f)) {
@@ -56,7 +59,8 @@ struct Arith<fixed::Q<F>> {
     static constexpr Q constant(double v) { return Q::from_double(v); }
     /// Settings are floats in natural units; this conversion is for constexpr settings (or host).
     static constexpr Q from_settings(float v) { return Q::from_double(static_cast<double>(v)); }
-    static constexpr bool valid(Q) { return true; }
+    /// Fixed point has no NaN or infinity and saturates: every value is usable.
+    static constexpr bool bounded(Q, Q, Q, float) { return true; }
 
     static constexpr std::uint64_t square(Q v) {
         const std::int64_t r = v.raw();

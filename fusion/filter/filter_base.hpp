@@ -61,14 +61,16 @@ class FilterBase {
         return {w, x, y, z};
     }
 
-    /// True when the sample may be used: finite values, 0 < dt <= max_dt.
-    static bool accept(const Vec3<T>& g, const Vec3<T>& a, T dt, T max_dt) {
-        // One finiteness test on the sum: NaN and inf propagate through additions (a sum that
-        // overflows float is rejected as well; no physical input is that large).
-        if (!A::valid(g.x + g.y + g.z + a.x + a.y + a.z + dt)) {
-            return false;
-        }
-        return dt > T(0) && !(max_dt < dt);
+    /// Inputs beyond these are rejected (float): |gyro| < 100 rad/s (5730 deg/s, 2.9 x the
+    /// MPU-6050's largest range), |accel| < 100 g. They keep every product in the float state far
+    /// from overflow; fixed point saturates at 128 instead.
+    static constexpr float gyro_limit2 = 1.0e4f;
+    static constexpr float accel_limit2 = 1.0e4f;
+
+    /// True when the sample may be used: finite and bounded values, 0 < dt <= max_dt.
+    static constexpr bool accept(const Vec3<T>& g, const Vec3<T>& a, T dt, T max_dt) {
+        return A::bounded(g.x, g.y, g.z, gyro_limit2) && A::bounded(a.x, a.y, a.z, accel_limit2) &&
+               dt > T(0) && !(max_dt < dt);
     }
 
     void reset_base() {

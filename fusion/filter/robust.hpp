@@ -81,7 +81,7 @@ class Robust : public FilterBase<T> {
     }
     void reset() {
         this->reset_base();
-        bias_ = ref_ = gyro_mean_ = Vec3<T>{T(0), T(0), T(0)};
+        bias_ = ref_ = gyro_mean_ = accel_mean_ = Vec3<T>{T(0), T(0), T(0)};
         elapsed_ = rest_elapsed_ = recovery_left_ = T(0);
         flags_ = Flags{};
     }
@@ -137,6 +137,7 @@ class Robust : public FilterBase<T> {
         }
         ref_ = a;
         gyro_mean_ = g;
+        accel_mean_ = a;
         this->initialised_ = true;
     }
 
@@ -189,9 +190,10 @@ class Robust : public FilterBase<T> {
     void detect_rest(const Vec3<T>& g, const Vec3<T>& a, T dt) {
         const T k = dt * c_.inv_rest_lpf_tau;
         gyro_mean_ += (g - gyro_mean_) * k;
+        accel_mean_ += (a - accel_mean_) * k; // sensor frame: independent of the bias estimate
         const bool still = (g - gyro_mean_).squared_norm() < c_.rest_dev2 &&
                            (gyro_mean_ - bias_).squared_norm() < c_.rest_max2 &&
-                           (a - ref_).squared_norm() < c_.rest_acc2;
+                           (a - accel_mean_).squared_norm() < c_.rest_acc2;
         if (!still) {
             rest_elapsed_ = T(0);
             flags_.at_rest = false;
@@ -218,6 +220,7 @@ class Robust : public FilterBase<T> {
     Vec3<T> bias_{T(0), T(0), T(0)};
     Vec3<T> ref_{T(0), T(0), T(0)};
     Vec3<T> gyro_mean_{T(0), T(0), T(0)};
+    Vec3<T> accel_mean_{T(0), T(0), T(0)};
     T elapsed_ = T(0), rest_elapsed_ = T(0), recovery_left_ = T(0);
     Flags flags_{};
 };

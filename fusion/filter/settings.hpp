@@ -50,16 +50,17 @@ struct RobustSettings {
     /// (VQF, Laidig & Seel 2023, sec. 3.2): the correction reference. 0 = raw accelerometer.
     float accel_tau_s = 3.0f;
     /// Start-up ramp: gain falls linearly from startup_gain to beta over startup_time_s.
-    float startup_gain = 0.5f;
+    float startup_gain = 2.0f;
     float startup_time_s = 3.0f;
     /// Madgwick's gyro bias drift gain zeta (report eq. 47-48), rad/s^2. 0 = off.
     float zeta = 0.0f;
     /// Rest detector: |w - w_lpf| < rest_gyro_dev_dps, |w_lpf - bias| < rest_gyro_max_dps and
-    /// |a - a_ref| < rest_accel_g for rest_time_s; then bias -> gyro mean with rest_bias_tau_s.
+    /// |a - a_lpf| < rest_accel_g for rest_time_s (w_lpf, a_lpf: low-pass with rest_lpf_tau_s);
+    /// then bias -> w_lpf with time constant rest_bias_tau_s.
     bool rest_bias = true;
     float rest_gyro_dev_dps = 2.0f;
     float rest_gyro_max_dps = 10.0f;
-    float rest_accel_g = 0.1f;
+    float rest_accel_g = 0.05f;
     float rest_time_s = 1.5f;
     float rest_lpf_tau_s = 0.5f;
     float rest_bias_tau_s = 2.0f;

@@ -1,0 +1,124 @@
+// Fixed-point Q<F> arithmetic (rounding, saturation), the integer inverse square root's error
+// bound, and fixed against float on random and recorded input.
+#include <limits>
+
+#include "filter_test_util.hpp"
+#include "fusion/filter/arith.hpp"
+#include "host_sim/lib/sample_csv.hpp"
+#include "drivers/mpu6050/convert.hpp"
+
+namespace {
+using namespace filter_test;
+using fusion::fixed::inv_sqrt_u64;
+using fusion::fixed::Q30;
+
+TEST(FixedQ, ProductsRoundToNearestAndSaturate) {
+    EXPECT_EQ((Q24(3) * Q24::from_double(0.5)).raw(), Q24::from_double(1.5).raw());
+    // 1 LSB * 0.5 = half an LSB: rounds up (half up); -1 LSB * 0.5 rounds to 0.
+    EXPECT_EQ((Q24::from_raw(1) * Q24::from_double(0.5)).raw(), 1);
+    EXPECT_EQ((Q24::from_raw(-1) * Q24::from_double(0.5)).raw(), 0);
+    EXPECT_EQ((Q24(100) * Q24(100)).raw(), INT32_MAX);
+    EXPECT_EQ((Q24(-100) * Q24(100)).raw(), INT32_MIN);
+    EXPECT_EQ((Q24(100) + Q24(100)).raw(), INT32_MAX);
+    EXPECT_EQ((-Q24::from_raw(INT32_MIN)).raw(), INT32_MAX);
+    EXPECT_EQ(Q24::from_double(1e9).raw(), INT32_MAX);
+    EXPECT_EQ(Q24(1).requantize<30>().raw(), 1 << 30);
+    EXPECT_EQ(Q30::from_double(0.75).requantize<24>().raw(), 3 << 22);
+}
+
+TEST(FixedInvSqrt, RelativeErrorBelowTwoTimesTenToTheMinusEightOverTheWholeRange) {
+    const unsigned seed = 42u;
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    std::mt19937_64 rng(seed);
+    double worst = 0.0;
+    auto check = [&](std::uint64_t n) {
+        const auto r = inv_sqrt_u64(n);
+        const double v = std::ldexp(static_cast<double>(r.r), r.h - 62);
+        worst = std::max(worst, std::fabs(v * std::sqrt(static_cast<double>(n)) - 1.0));
+    };
+    for (std::uint64_t n : {std::uint64_t{1}, std::uint64_t{2}, std::uint64_t{3}, std::uint64_t{1} << 62,
+                            std::numeric_limits<std::uint64_t>::max()}) {
+        check(n);
+    }
+    for (int k = 0; k < 200000; ++k) {
+        const std::uint64_t n = rng() >> (rng() % 64);
+        if (n != 0) {
+            check(n);
+        }
+    }
+    std::printf("integer inv_sqrt worst relative error: %.3g\n", worst);
+    EXPECT_LT(worst, 2e-8);
+    EXPECT_EQ(inv_sqrt_u64(0).r, 0u);
+}
+
+TEST(FixedNormalize, SmallVectorsKeepFullPrecision) {
+    using A = fusion::filter::Arith<Q24>;
+    Q24 x = Q24::from_double(3e-5), y = Q24::from_double(-4e-5), z = Q24(0);
+    ASSERT_TRUE(A::normalize3(x, y, z));
+    EXPECT_NEAR(x.to_double(), 0.6, 3e-3); // inputs carry only ~500 LSB
+    EXPECT_NEAR(y.to_double(), -0.8, 3e-3);
+    Q24 w = Q24(1), a = Q24(1), b = Q24(1), c = Q24(1);
+    ASSERT_TRUE(A::normalize4(w, a, b, c));
+    EXPECT_NEAR(w.to_double(), 0.5, 1e-7);
+    Q24 zx{}, zy{}, zz{};
+    EXPECT_FALSE(A::normalize3(zx, zy, zz));
+}
+
+template <class FloatF, class FixedF>
+double max_fixed_float_angle_random(unsigned seed) {
+    std::mt19937 rng(seed);
+    std::normal_distribution<double> gyro(0.0, 2.0), acc(0.0, 0.3);
+    FloatF ff;
+    FixedF fq;
+    double worst = 0.0;
+    for (int i = 0; i < 20000; ++i) {
+        const double g[3] = {gyro(rng), gyro(rng), gyro(rng)};
+        const double a[3] = {acc(rng), acc(rng), 1.0 + acc(rng)};
+        ff.update(vec<float>(g[0], g[1], g[2]), vec<float>(a[0], a[1], a[2]), 0.0035f);
+        fq.update(vec<Q24>(g[0], g[1], g[2]), vec<Q24>(a[0], a[1], a[2]), from_d<Q24>(0.0035));
+        worst = std::max(worst, angle_deg(to_qd(ff.quaternion()), to_qd(fq.quaternion())));
+    }
+    return worst;
+}
+
+TEST(FixedAgainstFloat, RandomInputStaysWithinATenthOfADegree) {
+    const unsigned seed = 99u;
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    // Random walk input: the two runs are chaotic only through rounding; the gravity correction
+    // keeps their inclinations together, heading may drift apart, so compare full angle loosely.
+    const double classic = max_fixed_float_angle_random<Classic<float>, Classic<Q24>>(seed);
+    const double robust = max_fixed_float_angle_random<Robust<float>, Robust<Q24>>(seed);
+    std::printf("fixed vs float, random input: classic %.4f deg, robust %.4f deg\n", classic, robust);
+    EXPECT_LT(classic, 0.1);
+    EXPECT_LT(robust, 0.1);
+}
+
+TEST(FixedAgainstFloat, RecordedFastCombinedTrialStaysWithinFiveHundredthsOfADegree) {
+    const auto loaded = imu_sim::load_sample_csv(std::string(SHARED_DATA_DIR) +
+                                                 "/broad/broad_21_undisturbed_fast_combined.csv.gz");
+    ASSERT_TRUE(loaded.file) << loaded.error;
+    const auto& file = *loaded.file;
+    const auto gr = mpu6050::gyro_range_from_dps(file.gyro_fs_dps).value();
+    const auto ar = mpu6050::accel_range_from_g(file.accel_fs_g).value();
+    Robust<float> ff;
+    Robust<Q24> fq;
+    const double dt = 1.0 / file.sample_rate_hz;
+    double worst = 0.0, worst_t = 0.0;
+    for (const auto& r : file.rows) {
+        const double g[3] = {mpu6050::gyro_rad_s(r.gx, gr), mpu6050::gyro_rad_s(r.gy, gr), mpu6050::gyro_rad_s(r.gz, gr)};
+        const double a[3] = {mpu6050::accel_g(r.ax, ar), mpu6050::accel_g(r.ay, ar), mpu6050::accel_g(r.az, ar)};
+        ff.update(vec<float>(g[0], g[1], g[2]), vec<float>(a[0], a[1], a[2]), static_cast<float>(dt));
+        fq.update(vec<Q24>(g[0], g[1], g[2]), vec<Q24>(a[0], a[1], a[2]), from_d<Q24>(dt));
+        // During the 3 s start-up ramp (gain 2 rad/s) the normalised step chatters by
+        // 2 gain dt = 0.8 deg in either sign, so float and fixed differ by up to that there.
+        const double e = inclination_deg(to_qd(ff.quaternion()), to_qd(fq.quaternion()));
+        if (r.t_s > 3.0 && e > worst) {
+            worst = e;
+            worst_t = r.t_s;
+        }
+    }
+    std::printf("fixed vs float on trial 21: max inclination difference after the ramp %.4f deg at t=%.3f s\n", worst, worst_t);
+    EXPECT_LT(worst, 0.05);
+}
+
+} // namespace

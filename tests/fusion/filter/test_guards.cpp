@@ -1,0 +1,143 @@
+// Every input guard of the four variants: non-finite input, dt <= 0 and huge, zero accelerometer,
+// exactly zero gradient, saturated values; the quaternion stays finite and of unit norm.
+#include <limits>
+
+#include "filter_test_util.hpp"
+
+namespace {
+using namespace filter_test;
+using fusion::filter::SettingsError;
+using fusion::filter::UpdateResult;
+
+template <class F>
+class FilterGuards : public ::testing::Test {};
+using Variants = ::testing::Types<Classic<float>, Robust<float>, Classic<Q24>, Robust<Q24>>;
+TYPED_TEST_SUITE(FilterGuards, Variants);
+
+template <class F>
+void expect_unit_finite(const F& f) {
+    const Qd q = to_qd(f.quaternion());
+    ASSERT_TRUE(std::isfinite(q.w) && std::isfinite(q.x) && std::isfinite(q.y) && std::isfinite(q.z));
+    EXPECT_NEAR(norm(q), 1.0, 1e-6);
+}
+
+TYPED_TEST(FilterGuards, RejectsDtOfZeroNegativeAndHugeAndCountsThem) {
+    using T = typename TypeParam::Scalar;
+    TypeParam f;
+    const auto g = vec<T>(0.1, 0.2, 0.3);
+    const auto a = vec<T>(0, 0, 1);
+    EXPECT_EQ(f.update(g, a, from_d<T>(0.0)), UpdateResult::rejected);
+    EXPECT_EQ(f.update(g, a, from_d<T>(-0.01)), UpdateResult::rejected);
+    EXPECT_EQ(f.update(g, a, from_d<T>(50.0)), UpdateResult::rejected); // > max_dt_s = 1 s
+    EXPECT_EQ(f.rejected_count(), 3u);
+    EXPECT_EQ(to_qd(f.quaternion()).w, 1.0); // state untouched
+    EXPECT_NE(f.update(g, a, from_d<T>(0.01)), UpdateResult::rejected);
+    expect_unit_finite(f);
+}
+
+TYPED_TEST(FilterGuards, ZeroAccelerometerStillIntegratesTheGyro) {
+    using T = typename TypeParam::Scalar;
+    TypeParam f;
+    for (int i = 0; i < 100; ++i) {
+        EXPECT_EQ(f.update(vec<T>(0, 0, 1.0), vec<T>(0, 0, 0), from_d<T>(0.01)), UpdateResult::gyro_only);
+    }
+    // 100 x 0.01 s at 1 rad/s about z: exactly 1 rad about z from identity.
+    EXPECT_NEAR(angle_deg(to_qd(f.quaternion()), exp_rv(0, 0, 1.0)), 0.0, 0.01);
+    expect_unit_finite(f);
+}
+
+TYPED_TEST(FilterGuards, ExactlyZeroGradientGivesNoNan) {
+    using T = typename TypeParam::Scalar;
+    TypeParam f; // starts level from the first sample: gravity exactly predicted, gradient 0
+    for (int i = 0; i < 10; ++i) {
+        f.update(vec<T>(0, 0, 0), vec<T>(0, 0, 1), from_d<T>(0.01));
+        expect_unit_finite(f);
+    }
+    EXPECT_NEAR(angle_deg(to_qd(f.quaternion()), Qd{1, 0, 0, 0}), 0.0, 1e-4);
+}
+
+TYPED_TEST(FilterGuards, SaturatedInputsKeepAUnitQuaternion) {
+    using T = typename TypeParam::Scalar;
+    TypeParam f;
+    // Float: 1e30 would overflow the state and is rejected (|gyro| >= 100 rad/s); fixed point
+    // saturates at 128, so its largest values are accepted and must still give a unit quaternion.
+    const bool is_float = std::is_same_v<T, float>;
+    const double big = is_float ? 1e30 : 127.0;
+    for (int i = 0; i < 50; ++i) {
+        f.update(vec<T>(big, -big, big), vec<T>(-big, big, big), from_d<T>(0.01));
+        expect_unit_finite(f);
+    }
+    EXPECT_EQ(f.rejected_count(), is_float ? 50u : 0u);
+    for (int i = 0; i < 50; ++i) { // just inside the float limits
+        f.update(vec<T>(57, -57, 57), vec<T>(-57, 57, 57), from_d<T>(0.01));
+        expect_unit_finite(f);
+    }
+    // INT16_MIN-like extreme of the 2000 deg/s range: -2000 deg/s on every axis.
+    for (int i = 0; i < 50; ++i) {
+        f.update(vec<T>(-34.9, -34.9, -34.9), vec<T>(-16, -16, -16), from_d<T>(0.0035));
+        expect_unit_finite(f);
+    }
+}
+
+template <class F>
+class FloatGuards : public ::testing::Test {};
+using FloatVariants = ::testing::Types<Classic<float>, Robust<float>>;
+TYPED_TEST_SUITE(FloatGuards, FloatVariants);
+
+TYPED_TEST(FloatGuards, RejectsNanAndInfinityInEveryInput) {
+    TypeParam f;
+    const float bad[] = {std::numeric_limits<float>::quiet_NaN(), std::numeric_limits<float>::infinity(),
+                         -std::numeric_limits<float>::infinity()};
+    std::uint32_t expected = 0;
+    for (float b : bad) {
+        for (int slot = 0; slot < 7; ++slot) {
+            float v[7] = {0.1f, 0.2f, 0.3f, 0.0f, 0.0f, 1.0f, 0.01f};
+            v[slot] = b;
+            EXPECT_EQ(f.update({v[0], v[1], v[2]}, {v[3], v[4], v[5]}, v[6]), UpdateResult::rejected)
+                << "slot " << slot;
+            ++expected;
+            expect_unit_finite(f);
+        }
+    }
+    EXPECT_EQ(f.rejected_count(), expected);
+    EXPECT_EQ(to_qd(f.quaternion()).w, 1.0);
+}
+
+TEST(FilterSettings, ValidationRejectsOutOfRangeValuesAndKeepsThePreviousSettings) {
+    Robust<float> f;
+    fusion::filter::RobustSettings s;
+    s.beta = -1.0f;
+    EXPECT_EQ(f.configure(s), SettingsError::beta_out_of_range);
+    s = {};
+    s.accel_tau_s = 0.001f;
+    EXPECT_EQ(f.configure(s), SettingsError::accel_tau_out_of_range);
+    s = {};
+    s.max_dt_s = 0.0f;
+    EXPECT_EQ(f.configure(s), SettingsError::max_dt_out_of_range);
+    s = {};
+    s.rest_time_s = 0.0f;
+    EXPECT_EQ(f.configure(s), SettingsError::rest_out_of_range);
+    s = {};
+    s.gyro_range_dps = 50.0f;
+    EXPECT_EQ(f.configure(s), SettingsError::gyro_range_out_of_range);
+    s = {};
+    s.beta = std::numeric_limits<float>::quiet_NaN();
+    EXPECT_EQ(f.configure(s), SettingsError::beta_out_of_range);
+    EXPECT_EQ(f.configure(fusion::filter::RobustSettings{}), SettingsError::ok);
+    Classic<float> c;
+    fusion::filter::ClassicSettings cs;
+    cs.beta = 11.0f;
+    EXPECT_EQ(c.configure(cs), SettingsError::beta_out_of_range);
+}
+
+TEST(FilterReset, ReturnsToTheInitialStateAndClearsTheCounters) {
+    Robust<float> f;
+    f.update({0.1f, 0, 0}, {0, 1, 0}, 0.01f);
+    f.update({0, 0, 0}, {0, 0, 1}, -1.0f);
+    f.reset();
+    EXPECT_EQ(f.rejected_count(), 0u);
+    EXPECT_EQ(to_qd(f.quaternion()).w, 1.0);
+    EXPECT_TRUE(f.flags().initialising);
+}
+
+} // namespace
