@@ -1,0 +1,67 @@
+// Inclination metric (BROAD definition) against closed-form cases, and evaluate()'s errors.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "host_sim/lib/eval.hpp"
+
+namespace {
+
+constexpr double PI = 3.14159265358979323846;
+
+TEST(InclinationError, IgnoresHeadingAndMeasuresTilt) {
+    const double id[4] = {1, 0, 0, 0};
+    const double yaw[4] = {std::cos(0.6), 0, 0, std::sin(0.6)}; // 68.8 deg about earth z
+    EXPECT_NEAR(imu_sim::inclination_error_deg(yaw, id), 0.0, 1e-9);
+    const double tilt[4] = {std::cos(10 * PI / 360), std::sin(10 * PI / 360), 0, 0}; // 10 deg about x
+    EXPECT_NEAR(imu_sim::inclination_error_deg(tilt, id), 10.0, 1e-9);
+    const double scaled[4] = {2 * tilt[0], 2 * tilt[1], 0, 0}; // normalised first
+    EXPECT_NEAR(imu_sim::inclination_error_deg(scaled, id), 10.0, 1e-9);
+    const double zero[4] = {0, 0, 0, 0};
+    EXPECT_TRUE(std::isnan(imu_sim::inclination_error_deg(zero, id)));
+}
+
+imu_sim::SampleFile three_rows() {
+    imu_sim::SampleFile f;
+    for (int i = 0; i < 3; ++i) {
+        f.rows.push_back({i * 0.01, 0, 0, 0, 0, 0, 0, 0, 1, 0, 0, 0, i > 0});
+    }
+    return f;
+}
+
+TEST(Evaluate, ScoresOnlyMovingRowsWithFiniteTruth) {
+    auto f = three_rows();
+    f.rows[2].qw = std::nan("");
+    const double s = std::sin(5 * PI / 360), c = std::cos(5 * PI / 360);
+    const std::vector<imu_sim::EstimateRow> est = {{0, 1, 0, 0, 0}, {0.01, c, s, 0, 0}, {0.02, 0, 0, 0, 0}};
+    const auto r = imu_sim::evaluate(f, est);
+    ASSERT_TRUE(r.error.empty()) << r.error;
+    EXPECT_EQ(r.samples_used, 1u);
+    EXPECT_NEAR(r.incl_rmse_deg, 5.0, 1e-9);
+}
+
+TEST(Evaluate, RejectsRowCountMismatchAndZeroQuaternions) {
+    const auto f = three_rows();
+    EXPECT_FALSE(imu_sim::evaluate(f, {{0, 1, 0, 0, 0}}).error.empty());
+    const std::vector<imu_sim::EstimateRow> est = {{0, 1, 0, 0, 0}, {0.01, 0, 0, 0, 0}, {0.02, 1, 0, 0, 0}};
+    EXPECT_NE(imu_sim::evaluate(f, est).error.find("row 2"), std::string::npos);
+}
+
+TEST(EstimateCsv, RoundTripsAndNamesFileAndLineOnBadInput) {
+    const std::string path = ::testing::TempDir() + "est_roundtrip.csv";
+    std::string err;
+    ASSERT_TRUE(imu_sim::write_estimate_csv(path, {{0.5, 0.1, 0.2, 0.3, 0.9}}, err)) << err;
+    std::vector<imu_sim::EstimateRow> rows;
+    ASSERT_TRUE(imu_sim::read_estimate_csv(path, rows, err)) << err;
+    ASSERT_EQ(rows.size(), 1u);
+    EXPECT_EQ(rows[0].qz, 0.9);
+    const std::string bad = ::testing::TempDir() + "est_bad.csv";
+    std::FILE* fp = std::fopen(bad.c_str(), "w");
+    std::fprintf(fp, "t_s,qw,qx,qy,qz\n0,1,0,0,0\n0.1,1,x,0,0\n");
+    std::fclose(fp);
+    rows.clear();
+    EXPECT_FALSE(imu_sim::read_estimate_csv(bad, rows, err));
+    EXPECT_NE(err.find("est_bad.csv:3:"), std::string::npos) << err;
+}
+
+} // namespace

@@ -1,0 +1,66 @@
+// The accuracy table on the six BROAD DEV trials (shared/data/broad/README.md): classic
+// reproduces the README's Madgwick beta = 0.033 figures within 0.1 deg, robust has a mean of at
+// most 1.0 deg and no trial worse than classic, robust-fixed is within 0.05 deg of robust.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <map>
+
+#include "host_sim/lib/eval.hpp"
+
+namespace {
+
+struct Trial {
+    const char* file;
+    double classic_readme; ///< "Madgwick beta=0.033" column of the README
+};
+const Trial TRIALS[] = {
+    {"broad_02_undisturbed_slow_rotation_B.csv.gz", 0.604},
+    {"broad_08_undisturbed_fast_rotation_with_breaks_A.csv.gz", 2.793},
+    {"broad_15_undisturbed_fast_translation_A.csv.gz", 3.280},
+    {"broad_21_undisturbed_fast_combined.csv.gz", 3.786},
+    {"broad_24_disturbed_tapping_A.csv.gz", 1.306},
+    {"broad_27_disturbed_phone_vibration_B.csv.gz", 3.671},
+};
+
+double rmse(const imu_sim::SampleFile& f, imu_sim::FilterKind kind) {
+    imu_sim::FilterOptions o;
+    o.kind = kind;
+    const auto rep = imu_sim::replay_samples(f, o);
+    EXPECT_TRUE(rep.error.empty()) << rep.error;
+    const auto r = imu_sim::evaluate(f, rep.rows);
+    EXPECT_TRUE(r.error.empty()) << r.error;
+    return r.incl_rmse_deg;
+}
+
+TEST(BroadAccuracy, SixTrialTableMeetsTheTargets) {
+    double robust_sum = 0.0;
+    for (const Trial& t : TRIALS) {
+        const auto loaded = imu_sim::load_sample_csv(std::string(SHARED_DATA_DIR) + "/broad/" + t.file);
+        ASSERT_TRUE(loaded.file) << loaded.error;
+        const double classic = rmse(*loaded.file, imu_sim::FilterKind::classic);
+        const double robust = rmse(*loaded.file, imu_sim::FilterKind::robust);
+        const double classic_fixed = rmse(*loaded.file, imu_sim::FilterKind::classic_fixed);
+        const double robust_fixed = rmse(*loaded.file, imu_sim::FilterKind::robust_fixed);
+        std::printf("%-58s classic %.4f robust %.4f classic-fixed %.4f robust-fixed %.4f\n", t.file,
+                    classic, robust, classic_fixed, robust_fixed);
+        EXPECT_NEAR(classic, t.classic_readme, 0.1) << t.file;
+        EXPECT_NEAR(classic_fixed, t.classic_readme, 0.1) << t.file;
+        EXPECT_LE(robust, t.classic_readme) << t.file;
+        EXPECT_NEAR(robust_fixed, robust, 0.05) << t.file;
+        robust_sum += robust;
+    }
+    const double mean = robust_sum / 6.0;
+    std::printf("robust mean %.4f deg (target <= 1.0; VQF 0.892)\n", mean);
+    EXPECT_LE(mean, 1.0);
+}
+
+TEST(BroadAccuracy, ClassicOnTrial02MatchesTheIndependentFloat64Figure) {
+    // README cross-check column "Madgwick f64 beta=0.033": 0.606 (exact sqrt, as here).
+    const auto loaded = imu_sim::load_sample_csv(std::string(SHARED_DATA_DIR) +
+                                                 "/broad/broad_02_undisturbed_slow_rotation_B.csv.gz");
+    ASSERT_TRUE(loaded.file) << loaded.error;
+    EXPECT_NEAR(rmse(*loaded.file, imu_sim::FilterKind::classic), 0.606, 0.001);
+}
+
+} // namespace
