@@ -74,7 +74,8 @@ class Mpu6050Model {
     /// XORs `mask` into the FIFO byte at `index` (0 = the next byte read).
     void corrupt_fifo_byte(std::size_t index, std::uint8_t mask);
 
-    // Inspection.
+    // Inspection (the model updates on bus transactions; sync() updates it to now).
+    void sync() { update(); }
     [[nodiscard]] std::uint8_t reg(std::uint8_t address) const { return regs_[address & 0x7Fu]; }
     [[nodiscard]] std::size_t fifo_bytes() const { return fifo_.size(); }
     [[nodiscard]] bool asleep() const;

@@ -1,0 +1,169 @@
+// Gyro bias calibration at rest: offsets written in +-1000 dps units so the bias vanishes;
+// refused with the reason when the device moves; kept across a re-initialisation. Runs on
+// synthetic streams (seeded noise) and on the real MPU-6050 recordings.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <random>
+#include <string>
+
+#include "drivers/mpu6050/calibration.hpp"
+#include "drivers/mpu6050/registers.hpp"
+#include "fixture.hpp"
+#include "host_sim/lib/sample_csv.hpp"
+#include "host_sim/lib/sample_stream.hpp"
+
+namespace {
+
+using namespace driver_test;
+using mpu6050::ErrorCode;
+using mpu6050::MotionReason;
+
+hal::host::Mpu6050ModelOptions at_driver_scale() {
+    hal::host::Mpu6050ModelOptions o;
+    o.stream_accel = mpu6050::AccelRange::G4;
+    o.stream_gyro = mpu6050::GyroRange::Dps500;
+    return o;
+}
+
+std::vector<hal::host::ModelSample> still(std::uint32_t seed, std::size_t n, std::int16_t az = 8192) {
+    std::mt19937 rng{seed};
+    std::normal_distribution<double> noise{0.0, 2.0};
+    std::vector<hal::host::ModelSample> s;
+    for (std::size_t i = 0; i < n; ++i) {
+        const auto jitter = [&] { return static_cast<std::int16_t>(std::lround(noise(rng))); };
+        s.push_back({jitter(), jitter(), static_cast<std::int16_t>(az + jitter()), -3920,
+                     static_cast<std::int16_t>(60 + jitter()), static_cast<std::int16_t>(-33 + jitter()),
+                     static_cast<std::int16_t>(12 + jitter())});
+    }
+    return s;
+}
+
+double mean_gyro(Rig& rig, int axis, int n) {
+    double sum = 0.0;
+    for (int i = 0; i < n; ++i) {
+        rig.clock.advance_us(rig.driver.sample_period_us());
+        const auto r = rig.driver.read();
+        EXPECT_TRUE(r.ok());
+        sum += r.ok() ? r.value().raw.gyro[axis] : 0.0;
+    }
+    return sum / n;
+}
+
+TEST(Mpu6050Calibration, RemovesTheBiasAtRest) {
+    const std::uint32_t seed = 20261213;
+    std::printf("seed %u\n", seed);
+    Rig rig{mpu6050::Config{}, at_driver_scale()};
+    ASSERT_TRUE(rig.driver.init().ok());
+    rig.model.serve(still(seed, 2000));
+    const auto c = mpu6050::calibrate_gyro_bias(rig.driver);
+    ASSERT_TRUE(c.ok()) << mpu6050::to_string(c.error().code);
+    EXPECT_NEAR(c.value().bias_dps[0], 60.0 / 65.5, 0.01);
+    EXPECT_NEAR(c.value().bias_dps[1], -33.0 / 65.5, 0.01);
+    // Offset units: 32.8 LSB per deg/s, negated to cancel.
+    EXPECT_EQ(c.value().offsets[0], static_cast<std::int16_t>(std::lround(-60.0 / 65.5 * 32.8)));
+    EXPECT_EQ(rig.model.reg(mpu6050::addr(mpu6050::Reg::XG_OFFS_USRH)),
+              static_cast<std::uint8_t>(static_cast<std::uint16_t>(c.value().offsets[0]) >> 8));
+    for (int axis = 0; axis < 3; ++axis) {
+        EXPECT_NEAR(mean_gyro(rig, axis, 200), 0.0, 1.2) << "residual within one offset step";
+    }
+}
+
+TEST(Mpu6050Calibration, RefusesWhenTheGyroMoves) {
+    Rig rig{mpu6050::Config{}, at_driver_scale()};
+    ASSERT_TRUE(rig.driver.init().ok());
+    auto s = still(1, 2000);
+    for (std::size_t i = 0; i < s.size(); ++i) {
+        s[i].gz = static_cast<std::int16_t>(i * 2); // a slow turn about z
+    }
+    rig.model.serve(s);
+    const auto c = mpu6050::calibrate_gyro_bias(rig.driver);
+    ASSERT_FALSE(c.ok());
+    EXPECT_EQ(c.error().code, ErrorCode::Moving);
+    EXPECT_EQ(c.error().value, static_cast<std::uint8_t>(MotionReason::GyroSpread));
+    EXPECT_EQ(c.error().reg, mpu6050::addr(mpu6050::Reg::GYRO_ZOUT_H));
+    EXPECT_FALSE(rig.driver.has_gyro_offsets()) << "nothing written on refusal";
+    EXPECT_EQ(rig.model.reg(mpu6050::addr(mpu6050::Reg::ZG_OFFS_USRH)), 0);
+}
+
+TEST(Mpu6050Calibration, RefusesWhenTheAccelerometerIsShaken) {
+    Rig rig{mpu6050::Config{}, at_driver_scale()};
+    ASSERT_TRUE(rig.driver.init().ok());
+    auto s = still(2, 2000);
+    for (std::size_t i = 0; i < s.size(); i += 50) {
+        s[i].az = 12000; // taps
+    }
+    rig.model.serve(s);
+    const auto c = mpu6050::calibrate_gyro_bias(rig.driver);
+    ASSERT_FALSE(c.ok());
+    EXPECT_EQ(c.error().value, static_cast<std::uint8_t>(MotionReason::AccelSpread));
+}
+
+TEST(Mpu6050Calibration, RefusesWhenGravityIsNotOneG) {
+    Rig rig{mpu6050::Config{}, at_driver_scale()};
+    ASSERT_TRUE(rig.driver.init().ok());
+    rig.model.serve(still(3, 2000, 16384)); // reads 2 g at rest: wrong scale or in free fall
+    const auto c = mpu6050::calibrate_gyro_bias(rig.driver);
+    ASSERT_FALSE(c.ok());
+    EXPECT_EQ(c.error().value, static_cast<std::uint8_t>(MotionReason::NotOneG));
+}
+
+TEST(Mpu6050Calibration, OffsetsAreRewrittenAfterASilentReset) {
+    Rig rig{mpu6050::Config{}, at_driver_scale()};
+    ASSERT_TRUE(rig.driver.init().ok());
+    rig.model.serve(still(4, 5000));
+    const auto c = mpu6050::calibrate_gyro_bias(rig.driver);
+    ASSERT_TRUE(c.ok());
+    rig.model.brown_out(); // DEVICE_RESET-like: clears XG_OFFS_USR
+    EXPECT_EQ(rig.model.reg(mpu6050::addr(mpu6050::Reg::XG_OFFS_USRL)), 0);
+    rig.clock.advance_us(rig.driver.sample_period_us());
+    EXPECT_FALSE(rig.driver.read().ok());
+    rig.clock.advance_us(rig.driver.sample_period_us());
+    ASSERT_TRUE(rig.driver.read().ok());
+    const auto u = static_cast<std::uint16_t>(c.value().offsets[0]);
+    EXPECT_EQ(rig.model.reg(mpu6050::addr(mpu6050::Reg::XG_OFFS_USRH)), u >> 8);
+    EXPECT_EQ(rig.model.reg(mpu6050::addr(mpu6050::Reg::XG_OFFS_USRL)), u & 0xFF);
+}
+
+/// The driver over a real MPU-6050 recording served at its logged times and ranges.
+struct RealRig {
+    explicit RealRig(const std::string& file) {
+        const auto loaded = imu_sim::load_sample_csv(std::string(SHARED_DATA_DIR) + "/mpu6050_real/" + file);
+        EXPECT_TRUE(loaded.file) << loaded.error;
+        if (loaded.file) {
+            stream = imu_sim::to_model_stream(*loaded.file);
+        }
+        config.accel_range = stream.accel_range;
+        config.gyro_range = stream.gyro_range;
+        config.sample_rate_hz = 100;
+        rig = std::make_unique<Rig>(config, imu_sim::model_options_for(stream));
+    }
+    imu_sim::ModelStream stream;
+    mpu6050::Config config;
+    std::unique_ptr<Rig> rig;
+};
+
+TEST(Mpu6050Calibration, AcceptsTheRealUnmovedRecording) {
+    RealRig real{"sunsided_unmoved-with-x-pointing-forward.csv.gz"};
+    ASSERT_TRUE(real.rig->driver.init().ok());
+    real.rig->model.serve(real.stream.samples, real.stream.times_us);
+    mpu6050::CalibrationOptions o;
+    o.samples = 100;
+    const auto c = mpu6050::calibrate_gyro_bias(real.rig->driver, o);
+    ASSERT_TRUE(c.ok()) << mpu6050::to_string(c.error().code) << " reason " << int(c.error().value);
+    // The recording's first rows: gx about 600 LSB at 131 LSB/(deg/s), i.e. about 4.6 deg/s.
+    EXPECT_NEAR(c.value().bias_dps[0], 4.6, 0.3);
+}
+
+TEST(Mpu6050Calibration, RefusesTheRealRotationRecording) {
+    RealRig real{"sunsided_rotate-ccw-around-z-pointing-up.csv.gz"};
+    ASSERT_TRUE(real.rig->driver.init().ok());
+    real.rig->model.serve(real.stream.samples, real.stream.times_us);
+    mpu6050::CalibrationOptions o;
+    o.samples = 100;
+    const auto c = mpu6050::calibrate_gyro_bias(real.rig->driver, o);
+    ASSERT_FALSE(c.ok());
+    EXPECT_EQ(c.error().code, ErrorCode::Moving);
+}
+
+} // namespace
