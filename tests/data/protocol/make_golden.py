@@ -57,7 +57,8 @@ for k in range(10):
     q = (q30(math.cos(a / 2)), 0, 0, q30(math.sin(a / 2)))
     samples.append(((SEQ0 + k) & 0xFFFFFFFF, (T0 + 10000 * k) & 0xFFFFFFFF, q, 0))
 
-binary = bytearray(b'\x55\xaa\x13\x37\x42')  # leading partial frame (no delimiter before it)
+# Leading junk glued to the first frame (no 0x00 between): the decoder must still find sample 0.
+binary = bytearray(b'\x55\xaa\x13\x37\x42')
 csv_binary = ['t_s,qw,qx,qy,qz']
 for k, (seq, t, q, flags) in enumerate(samples):
     if k == 6:
@@ -73,8 +74,8 @@ for k, (seq, t, q, flags) in enumerate(samples):
         binary += frame(message_payload('cal done'))
     if k != 3:
         t_unwrapped = T0 + 10000 * k
-        csv_binary.append('%d.%06d,%s' % (t_unwrapped // 1000000, t_unwrapped % 1000000,
-                                          ','.join('%.10f' % (c / float(1 << 30)) for c in q)))
+        csv_binary.append('%.6f,%s' % (t_unwrapped / 1e6,
+                                       ','.join('%.17g' % (c / float(1 << 30)) for c in q)))
 open('stream_binary.bin', 'wb').write(bytes(binary))
 open('stream_binary_expected.csv', 'w').write('\n'.join(csv_binary) + '\n')
 
@@ -93,7 +94,7 @@ for k, (seq, t, q, flags) in enumerate(samples):
         text += '# cal done\r\n'
     if k != 3:
         t_unwrapped = T0 + 10000 * k
-        csv_text.append('%d.%06d,%s' % (t_unwrapped // 1000000, t_unwrapped % 1000000,
-                                        ','.join('%.10f' % float(fmt7(c)) for c in q)))
+        csv_text.append('%.6f,%s' % (t_unwrapped / 1e6,
+                                     ','.join('%.17g' % float(fmt7(c)) for c in q)))
 open('stream_text.txt', 'w', newline='').write(text)
 open('stream_text_expected.csv', 'w').write('\n'.join(csv_text) + '\n')

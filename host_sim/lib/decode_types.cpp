@@ -1,0 +1,34 @@
+#include "host_sim/lib/decode_types.hpp"
+
+namespace imu_sim::decode {
+
+void DecodeStats::note_problem(std::uint64_t offset, const std::string& what) {
+    if (first_problem.empty()) {
+        first_problem = "byte " + std::to_string(offset) + ": " + what;
+    }
+}
+
+std::uint64_t SequenceTracker::accept(std::uint32_t sequence, std::uint32_t time_us,
+                                      DecodeStats& stats) {
+    if (have_last_) {
+        const std::uint32_t expected = last_sequence_ + 1U; // wraps 0xFFFFFFFF -> 0
+        const std::uint32_t jump = sequence - expected;     // modulo 2^32
+        if (jump != 0U && jump < 0x80000000U) {
+            ++stats.gaps;
+            stats.frames_lost += jump;
+        } else if (jump >= 0x80000000U) {
+            ++stats.restarts;
+            epoch_us_ = 0;
+            last_time_us_ = time_us;
+        }
+        if (time_us < last_time_us_) {
+            epoch_us_ += std::uint64_t{1} << 32U;
+        }
+    }
+    have_last_ = true;
+    last_sequence_ = sequence;
+    last_time_us_ = time_us;
+    return epoch_us_ + time_us;
+}
+
+} // namespace imu_sim::decode

@@ -1,0 +1,122 @@
+#include "host_sim/lib/frame_decoder.hpp"
+
+#include <string>
+#include <utility>
+
+#include "firmware/protocol/binary_frame.hpp"
+
+namespace imu_sim::decode {
+
+namespace {
+// No valid frame encodes to more bytes than this; longer segments are dropped unbuffered.
+constexpr std::size_t kMaxSegment = protocol::cobs_max_encoded_size(protocol::kMaxDecodedFrame);
+constexpr std::size_t kSampleEncoded = protocol::kSampleFrameSize - 1U; // without the delimiter
+} // namespace
+
+BinaryFrameDecoder::BinaryFrameDecoder(DecodeSinks sinks) : sinks_{std::move(sinks)} {
+    segment_.reserve(kMaxSegment);
+    decoded_.resize(protocol::kMaxDecodedFrame);
+}
+
+void BinaryFrameDecoder::feed(const std::uint8_t* data, std::size_t n) {
+    for (std::size_t i = 0; i < n; ++i, ++offset_) {
+        const std::uint8_t b = data[i];
+        if (b == 0x00U) {
+            segment_done(!synced_);
+            synced_ = true;
+            segment_start_ = offset_ + 1U;
+            continue;
+        }
+        if (segment_.size() == kMaxSegment) {
+            // Too long for any frame: keep only the tail a sample frame could still end in.
+            segment_.erase(segment_.begin(),
+                           segment_.end() - static_cast<std::ptrdiff_t>(kSampleEncoded - 1U));
+        }
+        segment_.push_back(b);
+        ++segment_bytes_;
+    }
+}
+
+void BinaryFrameDecoder::finish() { segment_done(true); }
+
+void BinaryFrameDecoder::segment_done(bool lenient) {
+    const std::size_t n = segment_bytes_;
+    segment_bytes_ = 0;
+    if (n == 0U) {
+        return; // back-to-back delimiters: idle fill, not garbage
+    }
+    bool crc_error = false;
+    const char* problem = "segment longer than any frame";
+    if (n <= kMaxSegment) {
+        problem = try_frame(segment_.data(), n, crc_error);
+    }
+    if (problem != nullptr && n > kSampleEncoded) {
+        bool tail_crc_error = false;
+        const std::uint8_t* tail = segment_.data() + (segment_.size() - kSampleEncoded);
+        if (try_frame(tail, kSampleEncoded, tail_crc_error) == nullptr) {
+            stats_.garbage_bytes += n - kSampleEncoded; // junk glued in front of a good frame
+            segment_.clear();
+            return;
+        }
+    }
+    segment_.clear();
+    if (problem == nullptr) {
+        return;
+    }
+    stats_.garbage_bytes += n;
+    if (!lenient) {
+        ++(crc_error ? stats_.crc_errors : stats_.malformed);
+        stats_.note_problem(segment_start_, problem);
+    }
+}
+
+const char* BinaryFrameDecoder::try_frame(const std::uint8_t* encoded, std::size_t size,
+                                          bool& crc_error) {
+    const auto r = protocol::cobs_decode(encoded, size, decoded_.data(), decoded_.size());
+    if (!r.ok()) {
+        return "invalid COBS encoding";
+    }
+    const std::size_t n = r.value();
+    if (n < 1U + protocol::kCrcSize) {
+        return "frame too short";
+    }
+    if (protocol::crc16_ccitt_false(decoded_.data(), n) != 0U) { // zero residue: CRC sent MSB first
+        crc_error = true;
+        return "CRC mismatch";
+    }
+    const std::uint8_t header = decoded_[0];
+    if ((header >> 4U) != protocol::kProtocolVersion) {
+        return "unsupported protocol version";
+    }
+    const std::uint8_t type = header & 0x0FU;
+    if (type == protocol::kFrameTypeMessage) {
+        ++stats_.messages;
+        if (sinks_.message) {
+            sinks_.message(std::string(decoded_.begin() + 1,
+                                       decoded_.begin() + static_cast<std::ptrdiff_t>(n - 2U)));
+        }
+        return nullptr;
+    }
+    if (type != protocol::kFrameTypeSample) {
+        return "unknown frame type";
+    }
+    if (n != protocol::kSamplePayloadSize) {
+        return "sample frame of wrong length";
+    }
+    const std::uint8_t* p = decoded_.data();
+    DecodedSample s{};
+    s.sequence = protocol::load_le32(p + 1);
+    const std::uint32_t time_us = protocol::load_le32(p + 5);
+    for (std::size_t i = 0; i < 4U; ++i) {
+        s.q[i] = static_cast<double>(protocol::load_le32_signed(p + 9 + 4U * i)) / 1073741824.0;
+    }
+    s.flags = p[25];
+    s.time_us = sequence_.accept(s.sequence, time_us, stats_);
+    ++stats_.frames;
+    if (sinks_.sample) {
+        sinks_.sample(s);
+    }
+    return nullptr;
+}
+
+} // namespace imu_sim::decode

@@ -1,0 +1,44 @@
+#pragma once
+// Streaming decoder for binary mode (firmware/protocol/binary_frame.hpp, docs/protocol.md): takes
+// byte chunks of any size, splits on 0x00, COBS-decodes, checks length, CRC, version and type,
+// and hands valid samples and messages to the sinks. Resynchronises at every 0x00: a corrupted
+// frame costs that frame only. Bytes glued in front of a frame without a 0x00 between (noise on
+// an idle line, boot messages) are skipped: a failed segment whose last 29 bytes form a valid
+// sample frame yields that frame, and only the prefix is garbage. The segment before the first
+// 0x00 (joining mid-stream) and an unterminated tail are decoded if whole, else counted as
+// garbage only (no error).
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "host_sim/lib/decode_types.hpp"
+
+namespace imu_sim::decode {
+
+class BinaryFrameDecoder {
+  public:
+    explicit BinaryFrameDecoder(DecodeSinks sinks);
+
+    void feed(const std::uint8_t* data, std::size_t n);
+    /// End of input: decodes or discards an unterminated last segment.
+    void finish();
+    [[nodiscard]] const DecodeStats& stats() const { return stats_; }
+
+  private:
+    /// Handles one segment (bytes between delimiters). `lenient`: failures count as garbage only.
+    void segment_done(bool lenient);
+    /// Decodes one COBS-encoded frame; on failure returns the reason and sets `crc_error`.
+    const char* try_frame(const std::uint8_t* encoded, std::size_t n, bool& crc_error);
+
+    DecodeSinks sinks_;
+    DecodeStats stats_;
+    SequenceTracker sequence_;
+    std::vector<std::uint8_t> segment_;
+    std::vector<std::uint8_t> decoded_;
+    std::size_t segment_bytes_ = 0; ///< bytes in this segment (segment_ keeps at most a bound)
+    std::uint64_t offset_ = 0;      ///< bytes fed so far
+    std::uint64_t segment_start_ = 0;
+    bool synced_ = false;           ///< a 0x00 has been seen
+};
+
+} // namespace imu_sim::decode

@@ -1,0 +1,192 @@
+#include "host_sim/lib/text_decoder.hpp"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <utility>
+#include <vector>
+
+namespace imu_sim::decode {
+
+namespace {
+
+std::vector<std::string> split_fields(const std::string& line) {
+    std::vector<std::string> fields;
+    std::size_t start = 0;
+    while (true) {
+        const std::size_t comma = line.find(',', start);
+        fields.push_back(line.substr(start, comma - start));
+        if (comma == std::string::npos) {
+            return fields;
+        }
+        start = comma + 1;
+    }
+}
+
+bool parse_u32(const std::string& s, std::uint32_t max, std::uint32_t& out) {
+    if (s.empty() || s.size() > 10) {
+        return false;
+    }
+    std::uint64_t v = 0;
+    for (char c : s) {
+        if (c < '0' || c > '9') {
+            return false;
+        }
+        v = v * 10U + static_cast<std::uint64_t>(c - '0');
+    }
+    if (v > max) {
+        return false;
+    }
+    out = static_cast<std::uint32_t>(v);
+    return true;
+}
+
+/// "-?digits.digits" -> value and number of decimals; false otherwise.
+bool parse_fixed(const std::string& s, double& value, std::size_t& decimals) {
+    std::size_t i = (!s.empty() && s[0] == '-') ? 1 : 0;
+    const std::size_t int_start = i;
+    while (i < s.size() && s[i] >= '0' && s[i] <= '9') {
+        ++i;
+    }
+    if (i == int_start || i >= s.size() || s[i] != '.') {
+        return false;
+    }
+    const std::size_t frac_start = ++i;
+    while (i < s.size() && s[i] >= '0' && s[i] <= '9') {
+        ++i;
+    }
+    if (i != s.size() || i == frac_start) {
+        return false;
+    }
+    decimals = i - frac_start;
+    errno = 0;
+    value = std::strtod(s.c_str(), nullptr);
+    return errno == 0 && std::isfinite(value);
+}
+
+bool parse_angle(const std::string& s) {
+    if (s == "nan") {
+        return true;
+    }
+    double v = 0.0;
+    std::size_t d = 0;
+    if (parse_fixed(s, v, d)) {
+        return true;
+    }
+    // Zero decimals: a plain integer with optional sign.
+    std::uint32_t u = 0;
+    return parse_u32(!s.empty() && s[0] == '-' ? s.substr(1) : s, 0xFFFFFFFFU, u);
+}
+
+} // namespace
+
+TextLineDecoder::TextLineDecoder(DecodeSinks sinks) : sinks_{std::move(sinks)} {
+    line_.reserve(kMaxTextLineBytes);
+}
+
+void TextLineDecoder::feed(const std::uint8_t* data, std::size_t n) {
+    for (std::size_t i = 0; i < n; ++i, ++offset_) {
+        const char c = static_cast<char>(data[i]);
+        if (c == '\n') {
+            line_done(!synced_);
+            synced_ = true;
+            line_start_ = offset_ + 1U;
+            continue;
+        }
+        if (line_bytes_ < kMaxTextLineBytes) {
+            line_.push_back(c);
+        }
+        ++line_bytes_;
+        cr_last_ = c == '\r';
+    }
+}
+
+void TextLineDecoder::finish() { line_done(true); }
+
+const char* TextLineDecoder::parse(DecodedSample& out, std::uint32_t& time_us) const {
+    for (char c : line_) {
+        const auto u = static_cast<unsigned char>(c);
+        if (u < 0x20U || u > 0x7EU) {
+            return "control or non-ASCII byte in text line";
+        }
+    }
+    const auto fields = split_fields(line_);
+    if (fields.size() != 7 && fields.size() != 10) {
+        return "text line without 7 or 10 fields";
+    }
+    if (!parse_u32(fields[0], 0xFFFFFFFFU, out.sequence)) {
+        return "bad sequence number";
+    }
+    if (!parse_u32(fields[1], 0xFFFFFFFFU, time_us)) {
+        return "bad time_us";
+    }
+    std::size_t decimals = 0;
+    for (std::size_t i = 0; i < 4; ++i) {
+        std::size_t d = 0;
+        if (!parse_fixed(fields[2 + i], out.q[i], d)) {
+            return "bad quaternion component";
+        }
+        if (i > 0 && d != decimals) {
+            return "quaternion components with different decimals (dropped digit?)";
+        }
+        decimals = d;
+    }
+    if (fields.size() == 10) {
+        for (std::size_t i = 6; i < 9; ++i) {
+            if (!parse_angle(fields[i])) {
+                return "bad Euler angle";
+            }
+        }
+    }
+    std::uint32_t flags = 0;
+    if (!parse_u32(fields.back(), 255U, flags)) {
+        return "bad flags";
+    }
+    out.flags = static_cast<std::uint8_t>(flags);
+    return nullptr;
+}
+
+void TextLineDecoder::line_done(bool lenient) {
+    if (cr_last_) { // CRLF: the CR is part of the terminator
+        if (line_bytes_ <= kMaxTextLineBytes) {
+            line_.pop_back();
+        }
+        --line_bytes_;
+        cr_last_ = false;
+    }
+    const std::size_t bytes = line_bytes_;
+    const char* problem = nullptr;
+    DecodedSample s{};
+    std::uint32_t time_us = 0;
+    if (bytes == 0U) {
+        // empty line: nothing
+    } else if (bytes > kMaxTextLineBytes) {
+        problem = "text line too long";
+    } else if (line_[0] == '#') {
+        ++stats_.messages;
+        if (sinks_.message) {
+            const std::size_t skip = line_.size() > 1 && line_[1] == ' ' ? 2 : 1;
+            sinks_.message(line_.substr(skip));
+        }
+    } else {
+        problem = parse(s, time_us);
+        if (problem == nullptr) {
+            s.time_us = sequence_.accept(s.sequence, time_us, stats_);
+            ++stats_.frames;
+            if (sinks_.sample) {
+                sinks_.sample(s);
+            }
+        }
+    }
+    if (problem != nullptr) {
+        stats_.garbage_bytes += bytes;
+        if (!lenient) {
+            ++stats_.malformed;
+            stats_.note_problem(line_start_, problem);
+        }
+    }
+    line_.clear();
+    line_bytes_ = 0;
+}
+
+} // namespace imu_sim::decode
