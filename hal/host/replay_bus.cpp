@@ -69,6 +69,19 @@ I2cStatus ReplayBus::replay(TraceOp op, std::uint8_t address, const std::uint8_t
                     "`, got `" + actual + "`";
         return Err{I2cError::BusBusy};
     }
+    if (clock_ != nullptr) {
+        if (next_ == 0) {
+            first_now_us_ = clock_->now_us();
+        }
+        const std::uint64_t due = expected.t_us - records_.front().t_us;
+        const std::uint64_t at = clock_->now_us() - first_now_us_;
+        if (at + tolerance_us_ < due) {
+            mismatch_ = name_ + ":" + std::to_string(expected.line) + ": expected `" +
+                        format_record(expected, false) + "` at +" + std::to_string(due) +
+                        " us, got it at +" + std::to_string(at) + " us (too early)";
+            return Err{I2cError::BusBusy};
+        }
+    }
     ++next_;
     if (!expected.status.is_ok()) {
         return Err{expected.status.error};

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "hal/host/sim_clock.hpp"
 #include "hal/host/trace_record.hpp"
 #include "hal/i2c.hpp"
 
@@ -24,6 +25,13 @@ class ReplayBus {
     I2cStatus write_read(std::uint8_t address, const std::uint8_t* tx, std::size_t ntx,
                          std::uint8_t* rx, std::size_t nrx);
     I2cStatus recover();
+
+    /// Also requires each transaction to come no earlier than recorded (relative to the first
+    /// one, minus `tolerance_us`): the waits of the recorded sequence are kept.
+    void check_timing(const SimClock& clock, std::uint64_t tolerance_us = 0) {
+        clock_ = &clock;
+        tolerance_us_ = tolerance_us;
+    }
 
     /// The first mismatch, if any.
     [[nodiscard]] const std::optional<std::string>& mismatch() const { return mismatch_; }
@@ -44,6 +52,9 @@ class ReplayBus {
     std::string name_;
     std::size_t next_ = 0;
     std::optional<std::string> mismatch_;
+    const SimClock* clock_ = nullptr;
+    std::uint64_t tolerance_us_ = 0;
+    std::uint64_t first_now_us_ = 0;
 };
 
 static_assert(is_i2c_bus_v<ReplayBus>);
