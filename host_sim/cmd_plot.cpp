@@ -1,0 +1,152 @@
+// imu-sim plot: roll, pitch and yaw of an estimate against the truth, and the error over time,
+// as one SVG. Yaw (heading) is not observable without a magnetometer: the estimate is turned
+// about the earth's vertical so its heading matches the truth's at the first scored row, which
+// is the constant offset the inclination metric ignores anyway.
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "fusion/euler.hpp"
+#include "host_sim/lib/cli.hpp"
+#include "host_sim/lib/command.hpp"
+#include "host_sim/lib/eval.hpp"
+#include "host_sim/lib/filter_replay.hpp"
+#include "host_sim/lib/svg_plot.hpp"
+#include "host_sim/lib/truth.hpp"
+
+namespace {
+using Q = fusion::Quaternion<double>;
+constexpr double kDeg = 180.0 / 3.14159265358979323846;
+
+bool finite(const Q& q) {
+    return std::isfinite(q.w) && std::isfinite(q.x) && std::isfinite(q.y) && std::isfinite(q.z);
+}
+
+int run(const std::vector<std::string>& args) {
+    imu_sim::cli::Parser parser(
+        "imu-sim plot --truth TRUTH ESTIMATE -o PLOT.svg",
+        {{"truth", '\0', true, "FILE  sample CSV (../shared/data format) or t_s,qw,qx,qy,qz CSV"},
+         {"output", 'o', true, "FILE  the SVG to write"},
+         {"title", '\0', true, "TEXT  chart title (default: the estimate's file name)"}});
+    const auto parsed = parser.parse(args);
+    if (!parsed) {
+        std::fprintf(stderr, "imu-sim plot: %s\n", parser.error().c_str());
+        return 2;
+    }
+    if (parser.help_requested()) {
+        std::fputs(parser.help_text().c_str(), stdout);
+        return 0;
+    }
+    const auto truth_path = parsed->get("truth");
+    const auto output = parsed->get("output");
+    if (!truth_path || !output || parsed->positionals().size() != 1) {
+        std::fprintf(stderr, "imu-sim plot: expected --truth TRUTH ESTIMATE -o PLOT.svg\n");
+        return 2;
+    }
+    const std::string& estimate_path = parsed->positionals()[0];
+    std::string error;
+    imu_sim::SampleFile truth;
+    std::vector<imu_sim::EstimateRow> estimate;
+    if (!imu_sim::load_truth(*truth_path, truth, error) ||
+        !imu_sim::read_estimate_csv(estimate_path, estimate, error)) {
+        std::fprintf(stderr, "imu-sim plot: %s\n", error.c_str());
+        return 1;
+    }
+    if (estimate.size() != truth.rows.size()) {
+        std::fprintf(stderr, "imu-sim plot: %s has %zu rows but %s has %zu: one estimate per "
+                             "truth row expected\n", estimate_path.c_str(), estimate.size(),
+                     truth_path->c_str(), truth.rows.size());
+        return 1;
+    }
+
+    // Heading alignment at the first row where both are valid (and scored, if any is).
+    Q align = Q::identity();
+    for (std::size_t i = 0; i < estimate.size(); ++i) {
+        const auto& r = truth.rows[i];
+        const Q ref{r.qw, r.qx, r.qy, r.qz};
+        const Q est{estimate[i].qw, estimate[i].qx, estimate[i].qy, estimate[i].qz};
+        if (r.moving && finite(ref) && finite(est)) {
+            const Q d = ref.normalized() * est.normalized().conjugate();
+            const double psi = 2.0 * std::atan2(d.z, d.w);
+            align = Q{std::cos(psi / 2), 0.0, 0.0, std::sin(psi / 2)};
+            break;
+        }
+    }
+
+    const char* names[3] = {"roll (x)", "pitch (y)", "yaw (z, heading aligned at start)"};
+    std::vector<imu_sim::svg::Panel> panels(4);
+    for (int k = 0; k < 3; ++k) {
+        panels[static_cast<std::size_t>(k)] = {names[k], "deg",
+                                               {{"truth", "#9a9a9a", {}, {}},
+                                                {"estimate", "#d62728", {}, {}}}};
+    }
+    panels[3] = {"error", "deg", {{"inclination", "#1f77b4", {}, {}}, {"heading", "#ff7f0e", {}, {}}}};
+    const auto add = [&](std::size_t panel, std::size_t series, double t, double v) {
+        auto& s = panels[panel].series[series];
+        // An angle wrapping at +-180 deg breaks the line instead of drawing a vertical stroke.
+        if (panel < 3 && !s.y.empty() && std::abs(v - s.y.back()) > 180.0) {
+            s.t.push_back(t);
+            s.y.push_back(std::nan(""));
+        }
+        s.t.push_back(t);
+        s.y.push_back(v);
+    };
+    for (std::size_t i = 0; i < estimate.size(); ++i) {
+        const auto& r = truth.rows[i];
+        const double t = estimate[i].t_s;
+        const Q ref{r.qw, r.qx, r.qy, r.qz};
+        const Q est = align * Q{estimate[i].qw, estimate[i].qx, estimate[i].qy, estimate[i].qz};
+        const auto angles = [](const Q& q) {
+            // Intrinsic ZYX: yaw, pitch, roll (the aerospace sequence).
+            return fusion::to_euler(fusion::EulerSequence::ZYX, fusion::EulerConvention::intrinsic,
+                                    q.normalized())
+                .angles;
+        };
+        const double nan = std::nan("");
+        if (finite(ref)) {
+            const auto a = angles(ref);
+            add(0, 0, t, a.third * kDeg);
+            add(1, 0, t, a.second * kDeg);
+            add(2, 0, t, a.first * kDeg);
+        } else {
+            for (std::size_t p = 0; p < 3; ++p) {
+                add(p, 0, t, nan);
+            }
+        }
+        if (finite(est)) {
+            const auto a = angles(est);
+            add(0, 1, t, a.third * kDeg);
+            add(1, 1, t, a.second * kDeg);
+            add(2, 1, t, a.first * kDeg);
+        }
+        if (finite(ref) && finite(est)) {
+            const double e[4] = {est.w, est.x, est.y, est.z};
+            const double q[4] = {ref.w, ref.x, ref.y, ref.z};
+            add(3, 0, t, imu_sim::inclination_error_deg(e, q));
+            const Q d = ref.normalized() * est.normalized().conjugate();
+            add(3, 1, t, 2.0 * std::atan2(d.z, std::abs(d.w)) * kDeg * (d.w < 0 ? -1.0 : 1.0));
+        } else {
+            add(3, 0, t, nan);
+            add(3, 1, t, nan);
+        }
+    }
+    const std::string title = parsed->get("title").value_or(estimate_path + " against " + *truth_path);
+    const std::string svg = imu_sim::svg::render(title, panels);
+    std::FILE* out = std::fopen(output->c_str(), "wb");
+    if (out == nullptr || std::fwrite(svg.data(), 1, svg.size(), out) != svg.size()) {
+        std::fprintf(stderr, "imu-sim plot: %s: cannot write\n", output->c_str());
+        if (out != nullptr) {
+            std::fclose(out);
+        }
+        return 1;
+    }
+    std::fclose(out);
+    std::fprintf(stderr, "imu-sim plot: wrote %s (%zu samples)\n", output->c_str(), estimate.size());
+    return 0;
+}
+
+const bool registered = imu_sim::register_command(
+    {"plot", "SVG of roll/pitch/yaw estimate against truth and the error over time", &run});
+
+} // namespace
