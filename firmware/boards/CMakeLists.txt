@@ -27,9 +27,19 @@ endif()
 message(STATUS "Firmware board: ${FIRMWARE_BOARD} (${ARM_CORE})")
 
 # Boards without an FPU run the fixed-point filter: their images must not link soft-float.
+# Instruction budgets per update (issue figures; measured by qemu.instruction_counts).
 set(no_soft_float "")
-if(NOT ARM_HAS_FPU)
+if(ARM_HAS_FPU)
+    set(filter_definitions FIRMWARE_FILTER_FLOAT)
+    set(instruction_budgets classic=132 robust=350)
+else()
     set(no_soft_float NO_SOFT_FLOAT)
+    set(filter_definitions FIRMWARE_FILTER_FIXED)
+    if(ARM_CORE STREQUAL "cortex-m0")
+        set(instruction_budgets classic-fixed=1500 robust-fixed=3000)
+    else()
+        set(instruction_budgets classic-fixed=450 robust-fixed=900)
+    endif()
 endif()
 
 add_library(board_support OBJECT
@@ -55,6 +65,18 @@ if(board_qemu_machine)
         LIBS board_support firmware_app)
     add_qemu_test(qemu.hardfault_reported IMAGE fault-probe MACHINE ${board_qemu_machine}
         EXPECT_EXIT 3 EXPECT_REGEX "\\*\\*\\* HardFault" "pc=0x[0-9A-F]+")
+
+    # Instruction counts of the filter updates (QEMU -icount), checked against their budgets.
+    # A measurement image: the soft-float reference is allowed here, not in the product images.
+    add_firmware_image(bench-fw LINKER_SCRIPT ${board_linker_script}
+        SOURCES ${app_dir}/bench_main.cpp
+        LIBS board_support firmware_app)
+    target_compile_definitions(bench-fw PRIVATE ${filter_definitions})
+    if(NOT ARM_HAS_FPU)
+        target_compile_definitions(bench-fw PRIVATE FIRMWARE_BENCH_SOFT_FLOAT)
+    endif()
+    add_instruction_count_test(qemu.instruction_counts IMAGE bench-fw MACHINE ${board_qemu_machine}
+        BUDGETS ${instruction_budgets})
 else()
     set(dfu "")
     if(FIRMWARE_BOARD STREQUAL "stm32f411_blackpill")

@@ -68,3 +68,20 @@ function(add_flash_targets)
             DEPENDS ${ARG_IMAGE} COMMENT "dfu-util: writing ${ARG_IMAGE}.bin" VERBATIM)
     endif()
 endfunction()
+
+# add_instruction_count_test(NAME IMAGE target MACHINE m BUDGETS name=max...)
+# Runs a benchmark image under `qemu -icount shift=10`, prints every variant's instructions per
+# update and code size, and fails when a budgeted variant is missing; with
+# FIRMWARE_ENFORCE_BUDGETS=ON it also fails when a mean exceeds its budget (the counts are
+# deterministic). The budgets are not met yet (docs/performance.md), so enforcement is off.
+option(FIRMWARE_ENFORCE_BUDGETS "Fail qemu.instruction_counts when a budget is exceeded" OFF)
+function(add_instruction_count_test name)
+    cmake_parse_arguments(ARG "" "IMAGE;MACHINE" "BUDGETS" ${ARGN})
+    list(JOIN ARG_BUDGETS "@@" budgets)
+    add_test(NAME ${name}
+             COMMAND ${CMAKE_COMMAND} -DQEMU=${QEMU_SYSTEM_ARM} -DMACHINE=${ARG_MACHINE}
+                     -DELF=$<TARGET_FILE:${ARG_IMAGE}> -DNM=${CMAKE_NM} "-DBUDGETS=${budgets}"
+                     -DENFORCE=${FIRMWARE_ENFORCE_BUDGETS}
+                     -P ${FIRMWARE_TOOLS_DIR}/check_instruction_counts.cmake)
+    set_tests_properties(${name} PROPERTIES LABELS "firmware;qemu;perf" TIMEOUT 120)
+endfunction()
