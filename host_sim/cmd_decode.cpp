@@ -87,7 +87,8 @@ int run(const std::vector<std::string>& args) {
     if (const auto seconds = parsed->get("seconds")) {
         const auto v = imu_sim::cli::parse_double(*seconds);
         if (!v || *v <= 0.0) {
-            return fail_usage(parser, "--seconds expects a positive number, got '" + *seconds + "'");
+            return fail_usage(parser,
+                              "--seconds expects a positive number, got '" + *seconds + "'");
         }
         options.max_seconds = *v;
     }

@@ -2,7 +2,8 @@
 // Line-based command interface on UART RX, fed one byte at a time. A line ends at CR or LF
 // (CRLF gives one line: the empty line between is ignored). Bytes are bounded by a fixed
 // buffer: an over-long line is discarded up to its newline and reported once as LineTooLong.
-// Backspace/DEL erase, TAB is a space, words are case-insensitive; any other control or
+// Backspace/DEL erase, TAB is a space, words are case-insensitive (except Euler sequences, where
+// case chooses intrinsic or extrinsic as in fusion/euler.hpp); any other control or
 // non-ASCII byte makes the line fail with NonPrintable. Every line produces at most one event,
 // and the parser is ready for the next line after any input (no state survives a newline).
 #include <cstddef>
@@ -22,10 +23,18 @@ struct Token {
     std::size_t n;
 };
 
+constexpr char to_lower(char c) {
+    return c >= 'A' && c <= 'Z' ? static_cast<char>(c - 'A' + 'a') : c;
+}
+constexpr char to_upper(char c) {
+    return c >= 'a' && c <= 'z' ? static_cast<char>(c - 'a' + 'A') : c;
+}
+
+/// Case-insensitive match of a token against a lower-case word.
 constexpr bool token_is(const Token& t, const char* word) {
     std::size_t i = 0;
     for (; i < t.n; ++i) {
-        if (word[i] == '\0' || word[i] != t.text[i]) {
+        if (word[i] == '\0' || word[i] != to_lower(t.text[i])) {
             return false;
         }
     }
@@ -37,27 +46,37 @@ constexpr CommandError number_error(NumberError e) {
                                         : CommandError::InvalidNumber;
 }
 
-constexpr bool parse_euler(const Token& t, EulerSequence& out) {
+/// One of the 12 sequence names, all upper case (intrinsic) or all lower case (extrinsic).
+constexpr bool parse_euler(const Token& t, Command& c) {
     if (t.n != 3U) {
         return false;
     }
+    bool upper = true;
+    bool lower = true;
     for (std::size_t i = 0; i < 3U; ++i) {
-        const char c = t.text[i];
-        if (c != 'x' && c != 'y' && c != 'z') {
-            return false;
-        }
-        if (i > 0U && c == t.text[i - 1U]) {
-            return false; // a repeated axis in a row is no rotation sequence
-        }
-        out.axes[i] = c;
+        upper = upper && t.text[i] >= 'A' && t.text[i] <= 'Z';
+        lower = lower && t.text[i] >= 'a' && t.text[i] <= 'z';
     }
-    out.axes[3] = '\0';
-    return true;
+    if (!upper && !lower) {
+        return false;
+    }
+    for (int k = 0; k < fusion::euler_sequence_count; ++k) {
+        const auto seq = static_cast<fusion::EulerSequence>(k);
+        const char* name = fusion::euler_sequence_name(seq);
+        if (to_upper(t.text[0]) == name[0] && to_upper(t.text[1]) == name[1] &&
+            to_upper(t.text[2]) == name[2]) {
+            c.euler_sequence = seq;
+            c.euler_convention =
+                upper ? fusion::EulerConvention::intrinsic : fusion::EulerConvention::extrinsic;
+            return true;
+        }
+    }
+    return false;
 }
 
 } // namespace detail
 
-/// Parses one complete line (no terminator; lower-case ASCII expected, spaces between words).
+/// Parses one complete line (no terminator; printable ASCII, spaces between words).
 constexpr hal::Result<Command, CommandError> parse_command_line(const char* line, std::size_t n) {
     detail::Token tokens[3] = {};
     std::size_t count = 0;
@@ -77,7 +96,7 @@ constexpr hal::Result<Command, CommandError> parse_command_line(const char* line
         tokens[count++] = {line + start, i - start};
     }
     Command c{CommandKind::Help, protocol::OutputMode::Text, FilterChoice::Classic, {0, 0}, 0,
-              false, {{'\0', '\0', '\0', '\0'}}};
+              false, fusion::EulerSequence::ZYX, fusion::EulerConvention::intrinsic};
     if (count == 0U) {
         return hal::Err{CommandError::UnknownCommand};
     }
@@ -151,7 +170,7 @@ constexpr hal::Result<Command, CommandError> parse_command_line(const char* line
         if (detail::token_is(arg, "off")) {
             return c;
         }
-        if (!detail::parse_euler(arg, c.euler)) {
+        if (!detail::parse_euler(arg, c)) {
             return hal::Err{CommandError::InvalidEulerSequence};
         }
         c.euler_enabled = true;
@@ -216,8 +235,6 @@ class CommandParser {
         } else if (byte < 0x20U || byte > 0x7EU) {
             bad_byte_ = true;
             return none();
-        } else if (c >= 'A' && c <= 'Z') {
-            c = static_cast<char>(c - 'A' + 'a');
         }
         if (len_ == kCommandLineCapacity) {
             overflow_ = true;

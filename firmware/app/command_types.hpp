@@ -5,6 +5,7 @@
 
 #include "firmware/app/command_number.hpp"
 #include "firmware/protocol/output_mode.hpp"
+#include "fusion/euler.hpp"
 
 namespace app {
 
@@ -18,16 +19,10 @@ enum class CommandKind : std::uint8_t {
     SetDivider, ///< `div N`: send every N-th sample (1..65535)
     SetFilter,  ///< `filter classic|robust|classic-fixed|robust-fixed`
     SetBeta,    ///< `beta B`: filter gain (decimal >= 0; the filter validates its own range)
-    SetEuler,   ///< `euler off|SEQ`: Euler columns in text mode, SEQ e.g. zyx
+    SetEuler,   ///< `euler off|SEQ`: Euler columns in text mode, SEQ e.g. ZYX or zyx
 };
 
 enum class FilterChoice : std::uint8_t { Classic, Robust, ClassicFixed, RobustFixed };
-
-/// Euler angle sequence as three axis letters ('x', 'y', 'z'), NUL-terminated, e.g. "zyx"
-/// (first rotation about z): any of the 6 Tait-Bryan or 6 proper Euler sequences.
-struct EulerSequence {
-    char axes[4];
-};
 
 /// A parsed command; only the fields named by `kind` are meaningful (others are zero).
 struct Command {
@@ -37,7 +32,10 @@ struct Command {
     Decimal number;              ///< SetRateHz (Hz), SetBeta
     std::uint32_t count;         ///< SetDivider (divider), Calibrate (samples, 0 = default)
     bool euler_enabled;          ///< SetEuler
-    EulerSequence euler;         ///< SetEuler when enabled
+    /// SetEuler when enabled: any of the 12 sequences of fusion/euler.hpp, spelt as SciPy does:
+    /// upper case intrinsic ("ZYX" = yaw, pitch, roll), lower case extrinsic ("xyz").
+    fusion::EulerSequence euler_sequence;
+    fusion::EulerConvention euler_convention;
 };
 
 enum class CommandError : std::uint8_t {
@@ -48,7 +46,7 @@ enum class CommandError : std::uint8_t {
     NumberOutOfRange,    ///< too many digits, zero rate or divider, negative gain, ...
     UnknownMode,         ///< not text|binary
     UnknownFilter,       ///< not classic|robust|classic-fixed|robust-fixed
-    InvalidEulerSequence,///< not off or three axes with no axis twice in a row
+    InvalidEulerSequence,///< not off or one of the 12 sequences (all upper or all lower case)
     LineTooLong,         ///< the line overflowed the buffer; discarded up to its newline
     NonPrintable,        ///< a control or non-ASCII byte in the line
 };
@@ -64,7 +62,8 @@ constexpr const char* to_string(CommandError e) {
     case CommandError::UnknownMode: return "unknown mode (text|binary)";
     case CommandError::UnknownFilter:
         return "unknown filter (classic|robust|classic-fixed|robust-fixed)";
-    case CommandError::InvalidEulerSequence: return "invalid euler sequence (off|zyx|xyz|zxz|...)";
+    case CommandError::InvalidEulerSequence:
+        return "invalid euler sequence (off|ZYX|XYZ|ZXZ|... or lower case)";
     case CommandError::LineTooLong: return "line too long";
     case CommandError::NonPrintable: return "non-printable byte in line";
     }
@@ -92,7 +91,7 @@ inline constexpr const char* kCommandHelp[] = {
     "div N                output every N-th sample (1..65535)",
     "filter NAME          classic|robust|classic-fixed|robust-fixed",
     "beta B               filter gain (e.g. 0.041)",
-    "euler off|SEQ        Euler columns in text mode (e.g. zyx)",
+    "euler off|SEQ        Euler columns in text mode (ZYX intrinsic, zyx extrinsic)",
 };
 
 } // namespace app

@@ -23,7 +23,8 @@ constexpr std::uint32_t bytes_per_sample(OutputMode mode, const TextOptions& tex
 
 /// Whole frames per second the link carries: floor(baud / (10 * bytes_per_frame)).
 constexpr std::uint32_t max_frames_per_second(std::uint32_t baud, std::uint32_t bytes_per_frame) {
-    const std::uint64_t bits = std::uint64_t{kBitsPerUartByte} * (bytes_per_frame == 0U ? 1U : bytes_per_frame);
+    const std::uint64_t bits =
+        std::uint64_t{kBitsPerUartByte} * (bytes_per_frame == 0U ? 1U : bytes_per_frame);
     return static_cast<std::uint32_t>(baud / bits);
 }
 

@@ -83,7 +83,8 @@ std::optional<SerialPort> SerialPort::open(const std::string& path, unsigned bau
     tio.c_cc[VTIME] = 0;
     if (::cfsetispeed(&tio, *speed) != 0 || ::cfsetospeed(&tio, *speed) != 0 ||
         ::tcsetattr(fd, TCSANOW, &tio) != 0) {
-        error = path + ": cannot set raw mode at " + std::to_string(baud) + " baud: " + errno_text();
+        error =
+            path + ": cannot set raw mode at " + std::to_string(baud) + " baud: " + errno_text();
         return std::nullopt;
     }
     return port;

@@ -127,13 +127,25 @@ TEST(CommandParser, ParsesTheGainAsDecimalAndFloat) {
     EXPECT_EQ(error("beta 0.1234567890\n"), CommandError::NumberOutOfRange); // 10 decimals
 }
 
-TEST(CommandParser, ParsesEulerSequencesAndOff) {
-    const auto on = command("euler zyx\n");
+TEST(CommandParser, ParsesEulerSequencesWithCaseChoosingTheConvention) {
+    const auto on = command("euler ZYX\n");
     EXPECT_EQ(on.kind, CommandKind::SetEuler);
     EXPECT_TRUE(on.euler_enabled);
-    EXPECT_EQ(std::string(on.euler.axes), "zyx");
-    EXPECT_EQ(std::string(command("euler ZXZ\n").euler.axes), "zxz");
-    EXPECT_FALSE(command("euler off\n").euler_enabled);
+    EXPECT_EQ(on.euler_sequence, fusion::EulerSequence::ZYX);
+    EXPECT_EQ(on.euler_convention, fusion::EulerConvention::intrinsic);
+    const auto ext = command("Euler xyz\n");
+    EXPECT_EQ(ext.euler_sequence, fusion::EulerSequence::XYZ);
+    EXPECT_EQ(ext.euler_convention, fusion::EulerConvention::extrinsic);
+    EXPECT_EQ(command("euler zxz\n").euler_sequence, fusion::EulerSequence::ZXZ);
+    EXPECT_FALSE(command("euler OFF\n").euler_enabled);
+    // Every one of the 12 sequences, by its own name.
+    for (int k = 0; k < fusion::euler_sequence_count; ++k) {
+        const auto seq = static_cast<fusion::EulerSequence>(k);
+        EXPECT_EQ(command(std::string("euler ") + fusion::euler_sequence_name(seq) + "\n")
+                      .euler_sequence,
+                  seq);
+    }
+    EXPECT_EQ(error("euler Zyx\n"), CommandError::InvalidEulerSequence); // mixed case
     EXPECT_EQ(error("euler zzx\n"), CommandError::InvalidEulerSequence);
     EXPECT_EQ(error("euler zy\n"), CommandError::InvalidEulerSequence);
     EXPECT_EQ(error("euler abc\n"), CommandError::InvalidEulerSequence);
@@ -211,7 +223,8 @@ TEST(CommandParser, SurvivesRandomBytesAndAlwaysRecoversAtTheNextNewline) {
     std::mt19937 rng{seed};
     std::uniform_int_distribution<int> byte{0, 255};
     std::uniform_int_distribution<int> length{0, 300};
-    const std::string words = "help status mode text binary rate div filter beta cal euler zyx 0.5 ";
+    const std::string words =
+        "help status mode text binary rate div filter beta cal euler ZYX 0.5 ";
     std::uniform_int_distribution<std::size_t> pick{0, words.size() - 1};
     app::CommandParser p;
     for (int round = 0; round < 3000; ++round) {

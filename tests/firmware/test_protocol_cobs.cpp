@@ -96,8 +96,8 @@ TEST(Cobs, RoundTripsRandomDataAcrossBlockBoundariesWithinTheOverheadBound) {
         Bytes in(n);
         const bool mostly_nonzero = n % 2 == 0; // long zero-free runs hit the 0xFF code
         for (auto& b : in) {
-            b = mostly_nonzero ? (sparse_zero(rng) ? 0 : static_cast<std::uint8_t>(1 + byte(rng) % 255))
-                               : static_cast<std::uint8_t>(byte(rng));
+            const int v = mostly_nonzero ? (sparse_zero(rng) ? 0 : 1 + byte(rng) % 255) : byte(rng);
+            b = static_cast<std::uint8_t>(v);
         }
         const Bytes enc = encode(in);
         ASSERT_FALSE(enc.empty());

@@ -15,11 +15,11 @@ namespace {
 std::uint16_t reference_crc(const std::vector<std::uint8_t>& data) {
     std::uint16_t crc = 0xFFFF;
     for (std::uint8_t byte : data) {
-        crc = static_cast<std::uint16_t>(crc ^ (byte << 8));
+        std::uint32_t c = crc ^ (std::uint32_t{byte} << 8U);
         for (int bit = 0; bit < 8; ++bit) {
-            crc = (crc & 0x8000U) != 0U ? static_cast<std::uint16_t>((crc << 1) ^ 0x1021U)
-                                        : static_cast<std::uint16_t>(crc << 1);
+            c = (c & 0x8000U) != 0U ? ((c << 1U) ^ 0x1021U) : (c << 1U);
         }
+        crc = static_cast<std::uint16_t>(c & 0xFFFFU);
     }
     return crc;
 }

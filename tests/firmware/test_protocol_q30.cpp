@@ -62,7 +62,8 @@ TEST(FromQ30, InvertsExactValues) {
 }
 
 TEST(MakeSample, ConvertsEachComponentAndAddsTheOutOfRangeFlag) {
-    const auto s = protocol::make_sample(7, 70, 1.0f, -0.5f, 0.25f, 0.0f, protocol::status::kStartup);
+    const auto s =
+        protocol::make_sample(7, 70, 1.0f, -0.5f, 0.25f, 0.0f, protocol::status::kStartup);
     EXPECT_EQ(s.quat_q30[0], kQ30One);
     EXPECT_EQ(s.quat_q30[1], -(1 << 29));
     EXPECT_EQ(s.quat_q30[2], 1 << 28);

@@ -36,8 +36,9 @@ TEST(TextLine, AppendsEulerAnglesPassedInByTheCaller) {
     const protocol::EulerDeg e{10.0f, -45.5f, 180.0f};
     EXPECT_EQ(line(kSample, {7, 2}, &e),
               "42,420000,1.0000000,0.0000000,-0.5000000,0.2500000,10.00,-45.50,180.00,0\r\n");
-    EXPECT_EQ(line(kSample, {7, 0}, &e),
-              "42,420000,1.0000000,0.0000000,-0.5000000,0.2500000,10,-46,180,0\r\n"); // -45.5 -> even
+    EXPECT_EQ(
+        line(kSample, {7, 0}, &e),
+        "42,420000,1.0000000,0.0000000,-0.5000000,0.2500000,10,-46,180,0\r\n"); // -45.5 -> even
 }
 
 TEST(TextLine, WritesNanForAnglesThatAreNotFiniteOrBeyond360) {

@@ -167,7 +167,8 @@ std::string framed(std::vector<std::uint8_t> payload) {
     payload.push_back(static_cast<std::uint8_t>(crc >> 8));
     payload.push_back(static_cast<std::uint8_t>(crc & 0xFF));
     std::vector<std::uint8_t> out(protocol::cobs_max_encoded_size(payload.size()) + 1);
-    const std::size_t n = protocol::cobs_encode(payload.data(), payload.size(), out.data(), out.size());
+    const std::size_t n =
+        protocol::cobs_encode(payload.data(), payload.size(), out.data(), out.size());
     out[n] = 0;
     return {reinterpret_cast<const char*>(out.data()), n + 1};
 }
@@ -216,6 +217,27 @@ TEST(BinaryDecoder, TreatsTheLeadingAndTrailingPartialFramesAsGarbageNotErrors) 
     // An unterminated but whole last frame is still used.
     const std::string g = binary_frame(sample(0, 1));
     EXPECT_EQ(decode(f + g.substr(0, g.size() - 1)).samples.size(), 2U);
+}
+
+} // namespace
+
+namespace {
+
+TEST(BinaryDecoder, SurvivesRandomBytesInAnyChunking) {
+    const unsigned seed = 8086U;
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    std::mt19937 rng{seed};
+    std::uniform_int_distribution<int> byte{0, 255};
+    const std::string good = binary_frame(sample(3, 0));
+    for (int round = 0; round < 200; ++round) {
+        std::string junk(static_cast<std::size_t>(byte(rng)) * 8U, '\0');
+        for (auto& c : junk) {
+            c = static_cast<char>(byte(rng));
+        }
+        const Collected c = decode(good + junk + good, 1 + static_cast<std::size_t>(round % 31));
+        ASSERT_EQ(c.samples.size(), 2U) << "round " << round;
+        ASSERT_LE(c.stats.garbage_bytes, junk.size());
+    }
 }
 
 } // namespace

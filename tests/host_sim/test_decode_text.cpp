@@ -120,3 +120,23 @@ TEST(TextDecoder, TreatsALeadingPartialLineAsGarbageOnly) {
 }
 
 } // namespace
+
+namespace {
+
+TEST(TextDecoder, SurvivesRandomBytesAndRecoversAtTheNextLine) {
+    const unsigned seed = 5150U;
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    std::mt19937 rng{seed};
+    std::uniform_int_distribution<int> byte{0, 255};
+    for (int round = 0; round < 200; ++round) {
+        std::string junk(static_cast<std::size_t>(byte(rng)) * 4U, '\0');
+        for (auto& c : junk) {
+            c = static_cast<char>(byte(rng));
+        }
+        const Collected c = decode(kGood + junk + "\n" + kGood, 1 + static_cast<std::size_t>(round % 17));
+        ASSERT_GE(c.samples.size(), 2U) << "round " << round; // junk may hold valid lines too
+        ASSERT_EQ(c.samples.back().sequence, 5U);
+    }
+}
+
+} // namespace
