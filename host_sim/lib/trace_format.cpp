@@ -209,9 +209,9 @@ class LineParser {
         const bool ok = r.status.is_ok();
         switch (r.op) {
         case TraceOp::Write:
-            if (r.tx.empty() || !r.rx.empty()) {
-                err = error("a write with bytes written and '-' read", "tx " + hal::host::hex_bytes(r.tx) +
-                                                                         " rx " + hal::host::hex_bytes(r.rx));
+            if (!r.rx.empty()) {
+                err = error("a write with '-' read", "tx " + hal::host::hex_bytes(r.tx) +
+                                                         " rx " + hal::host::hex_bytes(r.rx));
                 return false;
             }
             return true;
