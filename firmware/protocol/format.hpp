@@ -16,10 +16,17 @@ inline constexpr std::size_t kMaxDecDigits = 20;
 constexpr std::size_t format_u64(char* out, std::uint64_t value) {
     char reversed[kMaxDecDigits] = {};
     std::size_t n = 0;
-    do {
+    // 64-bit division is a library call on 32-bit cores (__aeabi_uldivmod): use it only for the
+    // digits above 32 bits, then finish with 32-bit division.
+    while (value > 0xFFFFFFFFU) {
         reversed[n++] = static_cast<char>('0' + static_cast<int>(value % 10U));
         value /= 10U;
-    } while (value != 0U);
+    }
+    auto low = static_cast<std::uint32_t>(value);
+    do {
+        reversed[n++] = static_cast<char>('0' + static_cast<int>(low % 10U));
+        low /= 10U;
+    } while (low != 0U);
     for (std::size_t i = 0; i < n; ++i) {
         out[i] = reversed[n - 1 - i];
     }
@@ -100,7 +107,7 @@ constexpr std::size_t format_binary_fixed(char* out, bool negative, std::uint64_
     n += format_u64(out + n, scaled / scale);
     if (decimals > 0U) {
         out[n++] = '.';
-        std::uint64_t fraction = scaled % scale;
+        auto fraction = static_cast<std::uint32_t>(scaled % scale); // < 10^9
         for (unsigned i = decimals; i > 0U; --i) {
             out[n + i - 1U] = static_cast<char>('0' + static_cast<int>(fraction % 10U));
             fraction /= 10U;

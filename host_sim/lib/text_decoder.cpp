@@ -1,29 +1,34 @@
 #include "host_sim/lib/text_decoder.hpp"
 
-#include <cerrno>
-#include <cmath>
-#include <cstdlib>
+#include <array>
+#include <string_view>
 #include <utility>
-#include <vector>
 
 namespace imu_sim::decode {
 
 namespace {
 
-std::vector<std::string> split_fields(const std::string& line) {
-    std::vector<std::string> fields;
+/// Splits on commas into at most N fields; false when there are more.
+template <std::size_t N>
+bool split_fields(std::string_view line, std::array<std::string_view, N> &fields,
+                  std::size_t &count) {
+    count = 0;
     std::size_t start = 0;
     while (true) {
+        if (count == N) {
+            return false;
+        }
         const std::size_t comma = line.find(',', start);
-        fields.push_back(line.substr(start, comma - start));
-        if (comma == std::string::npos) {
-            return fields;
+        fields[count++] =
+            line.substr(start, comma == std::string_view::npos ? comma : comma - start);
+        if (comma == std::string_view::npos) {
+            return true;
         }
         start = comma + 1;
     }
 }
 
-bool parse_u32(const std::string& s, std::uint32_t max, std::uint32_t& out) {
+bool parse_u32(std::string_view s, std::uint32_t max, std::uint32_t &out) {
     if (s.empty() || s.size() > 10) {
         return false;
     }
@@ -41,30 +46,39 @@ bool parse_u32(const std::string& s, std::uint32_t max, std::uint32_t& out) {
     return true;
 }
 
-/// "-?digits.digits" -> value and number of decimals; false otherwise.
-bool parse_fixed(const std::string& s, double& value, std::size_t& decimals) {
-    std::size_t i = (!s.empty() && s[0] == '-') ? 1 : 0;
+/// "-?digits.digits" (at most 15 digits in all) -> value and number of decimals. The value is
+/// m / 10^d with m and 10^d exact doubles, so the one correctly rounded division gives the same
+/// double as strtod of the text.
+bool parse_fixed(std::string_view s, double& value, std::size_t& decimals) {
+    const bool negative = !s.empty() && s[0] == '-';
+    std::size_t i = negative ? 1 : 0;
+    std::uint64_t m = 0;
+    std::size_t digits = 0;
     const std::size_t int_start = i;
-    while (i < s.size() && s[i] >= '0' && s[i] <= '9') {
-        ++i;
+    for (; i < s.size() && s[i] >= '0' && s[i] <= '9'; ++i, ++digits) {
+        m = m * 10U + static_cast<std::uint64_t>(s[i] - '0');
     }
     if (i == int_start || i >= s.size() || s[i] != '.') {
         return false;
     }
     const std::size_t frac_start = ++i;
-    while (i < s.size() && s[i] >= '0' && s[i] <= '9') {
-        ++i;
+    for (; i < s.size() && s[i] >= '0' && s[i] <= '9'; ++i, ++digits) {
+        m = m * 10U + static_cast<std::uint64_t>(s[i] - '0');
     }
-    if (i != s.size() || i == frac_start) {
+    if (i != s.size() || i == frac_start || digits > 15) {
         return false;
     }
     decimals = i - frac_start;
-    errno = 0;
-    value = std::strtod(s.c_str(), nullptr);
-    return errno == 0 && std::isfinite(value);
+    double scale = 1.0;
+    for (std::size_t k = 0; k < decimals; ++k) {
+        scale *= 10.0; // exact up to 10^15
+    }
+    value = static_cast<double>(m) / scale;
+    value = negative ? -value : value;
+    return true;
 }
 
-bool parse_angle(const std::string& s) {
+bool parse_angle(std::string_view s) {
     if (s == "nan") {
         return true;
     }
@@ -110,8 +124,9 @@ const char* TextLineDecoder::parse(DecodedSample& out, std::uint32_t& time_us) c
             return "control or non-ASCII byte in text line";
         }
     }
-    const auto fields = split_fields(line_);
-    if (fields.size() != 7 && fields.size() != 10) {
+    std::array<std::string_view, 10> fields{};
+    std::size_t count = 0;
+    if (!split_fields(std::string_view(line_), fields, count) || (count != 7 && count != 10)) {
         return "text line without 7 or 10 fields";
     }
     if (!parse_u32(fields[0], 0xFFFFFFFFU, out.sequence)) {
@@ -131,7 +146,7 @@ const char* TextLineDecoder::parse(DecodedSample& out, std::uint32_t& time_us) c
         }
         decimals = d;
     }
-    if (fields.size() == 10) {
+    if (count == 10) {
         for (std::size_t i = 6; i < 9; ++i) {
             if (!parse_angle(fields[i])) {
                 return "bad Euler angle";
@@ -139,7 +154,7 @@ const char* TextLineDecoder::parse(DecodedSample& out, std::uint32_t& time_us) c
         }
     }
     std::uint32_t flags = 0;
-    if (!parse_u32(fields.back(), 255U, flags)) {
+    if (!parse_u32(fields[count - 1], 255U, flags)) {
         return "bad flags";
     }
     out.flags = static_cast<std::uint8_t>(flags);
