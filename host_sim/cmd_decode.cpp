@@ -39,11 +39,11 @@ int run(const std::vector<std::string>& args) {
         "-o ESTIMATE.csv\n"
         "  INPUT: a file, '-' for stdin, or a serial port (/dev/tty*, /dev/pts/*) read raw 8N1;\n"
         "  stops at end of file, --count, --seconds or Ctrl-C, then prints the counters",
-        {{"mode", '\0', true, "MODE  binary (COBS frames, default) or text (CSV lines)"},
-         {"baud", '\0', true, "B     serial baud rate (default 115200)"},
-         {"count", '\0', true, "N     stop after N valid frames"},
-         {"seconds", '\0', true, "S     stop after S seconds of reading"},
-         {"output", 'o', true, "FILE  estimate CSV to write (t_s,qw,qx,qy,qz); '-' = stdout"}});
+        {{"mode", '\0', true, "MODE      binary (COBS frames, default) or text (CSV lines)"},
+         {"baud", '\0', true, "B         serial baud rate (default 115200)"},
+         {"count", '\0', true, "N        stop after N valid frames"},
+         {"seconds", '\0', true, "S      stop after S seconds of reading"},
+         {"output", 'o', true, "FILE    estimate CSV to write (t_s,qw,qx,qy,qz); '-' = stdout"}});
     const auto parsed = parser.parse(args);
     if (!parsed) {
         return fail_usage(parser, parser.error());
