@@ -1,9 +1,8 @@
 #pragma once
 // Interpolation between orientations on the unit hypersphere S3: lerp, nlerp, slerp.
-// Source: K. Shoemake, "Animating rotation with quaternion curves", SIGGRAPH 1985 (slerp); the
-// angle between the quaternions is taken as Omega = 2 atan2(|a - b|, |a + b|), exact for nearly
-// equal inputs where acos(a . b) loses half the digits (W. Kahan, "How futile are mindless
-// assessments of roundoff", 2006, section 12).
+// Source: K. Shoemake, "Animating rotation with quaternion curves", SIGGRAPH 1985 (slerp). The
+// angle between nearly equal quaternions from the chord |a - b| rather than acos(a . b): W. Kahan,
+// "How futile are mindless assessments of roundoff", 2006, section 12.
 
 #include <cstdint>
 
@@ -45,26 +44,37 @@ Quaternion<T> nlerp(const Quaternion<T>& a, const Quaternion<T>& b, T t,
 }
 
 /// Spherical linear interpolation of unit quaternions at constant angular velocity:
-/// sin((1 - t) Omega) / sin(Omega) a + sin(t Omega) / sin(Omega) b. t = 0 returns a and t = 1 b
-/// (oriented for `path`) bit for bit. Below Omega = small_angle<T>() the weights become 1 - t and
-/// t, whose error there is below rounding. t outside [0, 1] extrapolates along the great circle.
+/// sin((1 - t) Omega) / sin(Omega) a + sin(t Omega) / sin(Omega) b, Omega the angle between a and b
+/// (oriented for `path`). t = 0 returns a and t = 1 returns b bit for bit (sin(Omega) / sin(Omega)
+/// is exactly 1). t outside [0, 1] extrapolates along the great circle.
+/// Numerics: Omega = acos(a . b) where that is well conditioned (|a . b| < 0.9: the error is at
+/// most 2.3 ulp of the dot product); closer to 0 or pi, from the chord, 2 asin(|a - b| / 2) or
+/// pi - 2 asin(|a + b| / 2), which stays exact for nearly equal inputs where acos would lose half
+/// the digits. Below Omega = small_angle<T>() the weights become 1 - t and t, whose error is below
+/// rounding there.
 template <class T>
-Quaternion<T> slerp(const Quaternion<T>& a, const Quaternion<T>& b_in, T t,
-                    Path path = Path::shortest) {
-    const Quaternion<T> b = detail::orient_for_path(a, b_in, path);
-    const T diff = (a - b).norm(); // 2 sin(Omega / 2)
-    const T sum = (a + b).norm();  // 2 cos(Omega / 2)
-    const T omega = T(2) * detail::atan2(diff, sum);
+Quaternion<T> slerp(const Quaternion<T>& a, const Quaternion<T>& b, T t, Path path = Path::shortest) {
+    // b is used as sign * b; the sign goes into its weight at the end (no flipped copy).
+    const T raw = a.dot(b);
+    const bool flip = (path == Path::shortest && raw < T(0)) || (path == Path::long_way && raw > T(0));
+    const T sign = flip ? T(-1) : T(1);
+    const T d = raw * sign;
+    T omega{};
+    if (detail::abs(d) < T(0.9L)) {
+        omega = detail::acos_clamped(d);
+    } else if (d > T(0)) {
+        omega = T(2) * detail::asin_clamped((a - b * sign).norm() / T(2));
+    } else {
+        omega = pi_v<T> - T(2) * detail::asin_clamped((a + b * sign).norm() / T(2));
+    }
     T ka = T(1) - t;
     T kb = t;
     if (omega >= detail::small_angle<T>()) {
-        // Dividing by sin(Omega) itself (not |a - b| |a + b| / 2) keeps the endpoints exact:
-        // sin(1 * Omega) / sin(Omega) == 1 and sin(0) == 0 in IEEE arithmetic.
         const T s = detail::sin(omega);
         ka = detail::sin(ka * omega) / s;
         kb = detail::sin(kb * omega) / s;
     }
-    return a * ka + b * kb;
+    return a * ka + b * (kb * sign);
 }
 
 } // namespace fusion

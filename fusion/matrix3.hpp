@@ -71,45 +71,45 @@ Mat3<T> axis_rotation_matrix(int axis, T angle_rad) {
 /// q and -q give the same matrix (every term is quadratic in q).
 template <class T>
 constexpr Mat3<T> to_matrix(const Quaternion<T>& q) {
-    const T xx = q.x * q.x, yy = q.y * q.y, zz = q.z * q.z;
-    const T xy = q.x * q.y, xz = q.x * q.z, yz = q.y * q.z;
-    const T wx = q.w * q.x, wy = q.w * q.y, wz = q.w * q.z;
-    const T one = T(1), two = T(2);
-    return {{{one - two * (yy + zz), two * (xy - wz), two * (xz + wy)},
-             {two * (xy + wz), one - two * (xx + zz), two * (yz - wx)},
-             {two * (xz - wy), two * (yz + wx), one - two * (xx + yy)}}};
+    // Doubling first (exact) saves six multiplies: (2x) y == 2 (x y) bit for bit.
+    const T tx = T(2) * q.x, ty = T(2) * q.y, tz = T(2) * q.z;
+    const T txx = tx * q.x, tyy = ty * q.y, tzz = tz * q.z;
+    const T txy = tx * q.y, txz = tx * q.z, tyz = ty * q.z;
+    const T twx = tx * q.w, twy = ty * q.w, twz = tz * q.w;
+    const T one = T(1);
+    return {{{one - (tyy + tzz), txy - twz, txz + twy},
+             {txy + twz, one - (txx + tzz), tyz - twx},
+             {txz - twy, tyz + twx, one - (txx + tyy)}}};
 }
 
 /// Unit quaternion of a rotation matrix by Shepperd's method (S. W. Shepperd, "Quaternion from
 /// rotation matrix", J. Guidance and Control 1(3), 1978; also Buss & Fillmore): of the four
 /// quantities 4w^2 = 1 + tr, 4x^2 = 1 + 2 m00 - tr, 4y^2 = 1 + 2 m11 - tr, 4z^2 = 1 + 2 m22 - tr
-/// (which sum to 4, so the largest is >= 1) take the square root of the largest and get the other
-/// three components from off-diagonal sums and differences, dividing by it. The result is
-/// normalised, so slightly non-orthonormal input (accumulated rounding, a matrix from text with
-/// 6 digits) yields the nearby rotation; the result is canonical except for the w = 0 sign.
+/// (which sum to 4, so the largest is >= 1) take the largest, say 4x^2. The off-diagonal sums and
+/// differences give the other components times 4x (m21 - m12 = 4wx, m01 + m10 = 4xy, ...), so
+/// p = (m21 - m12, 4x^2, m01 + m10, m02 + m20) = 4x q and q = p / |p|: one square root, no
+/// division by a small number. Normalising |p| also makes slightly non-orthonormal input
+/// (accumulated rounding, a matrix printed with 6 digits) yield the nearby unit quaternion.
+/// The result has w >= 0.
 template <class T>
 Quaternion<T> from_matrix(const Mat3<T>& r) {
-    const T tr = r.trace();
     const T d0 = r.m[0][0], d1 = r.m[1][1], d2 = r.m[2][2];
-    Quaternion<T> q{};
+    const T tr = d0 + d1 + d2;
+    Quaternion<T> p{};
     if (tr >= d0 && tr >= d1 && tr >= d2) {
-        const T s = detail::sqrt(T(1) + tr) * T(2); // s = 4w
-        q = {s / T(4), (r.m[2][1] - r.m[1][2]) / s, (r.m[0][2] - r.m[2][0]) / s,
-             (r.m[1][0] - r.m[0][1]) / s};
+        p = {T(1) + tr, r.m[2][1] - r.m[1][2], r.m[0][2] - r.m[2][0], r.m[1][0] - r.m[0][1]};
     } else if (d0 >= d1 && d0 >= d2) {
-        const T s = detail::sqrt(T(1) + d0 - d1 - d2) * T(2); // s = 4x
-        q = {(r.m[2][1] - r.m[1][2]) / s, s / T(4), (r.m[0][1] + r.m[1][0]) / s,
-             (r.m[0][2] + r.m[2][0]) / s};
+        p = {r.m[2][1] - r.m[1][2], T(1) + d0 - d1 - d2, r.m[0][1] + r.m[1][0],
+             r.m[0][2] + r.m[2][0]};
     } else if (d1 >= d2) {
-        const T s = detail::sqrt(T(1) + d1 - d0 - d2) * T(2); // s = 4y
-        q = {(r.m[0][2] - r.m[2][0]) / s, (r.m[0][1] + r.m[1][0]) / s, s / T(4),
-             (r.m[1][2] + r.m[2][1]) / s};
+        p = {r.m[0][2] - r.m[2][0], r.m[0][1] + r.m[1][0], T(1) + d1 - d0 - d2,
+             r.m[1][2] + r.m[2][1]};
     } else {
-        const T s = detail::sqrt(T(1) + d2 - d0 - d1) * T(2); // s = 4z
-        q = {(r.m[1][0] - r.m[0][1]) / s, (r.m[0][2] + r.m[2][0]) / s,
-             (r.m[1][2] + r.m[2][1]) / s, s / T(4)};
+        p = {r.m[1][0] - r.m[0][1], r.m[0][2] + r.m[2][0], r.m[1][2] + r.m[2][1],
+             T(1) + d2 - d0 - d1};
     }
-    return q.w < T(0) ? (-q).normalized() : q.normalized();
+    const T scale = (p.w < T(0) ? T(-1) : T(1)) / detail::sqrt(p.squared_norm());
+    return p * scale;
 }
 
 using Mat3f = Mat3<float>;

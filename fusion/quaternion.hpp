@@ -37,10 +37,13 @@ struct Quaternion {
 
     constexpr Quaternion operator-() const { return {-w, -x, -y, -z}; }
 
-    /// Hamilton product (Sola 2017 eq. 12); (a * b) applies b first, then a.
+    /// Hamilton product (Sola 2017 eq. 12); (a * b) applies b first, then a. Each component is
+    /// written in one shape, p - q + (r + s) (w: p - q - (r + s)), the order Eigen's SSE kernel
+    /// uses, so compilers vectorise it with shuffles (the M4F has no SIMD: it is 16 multiplies and
+    /// 12 adds there either way).
     constexpr Quaternion operator*(const Quaternion& b) const {
-        return {w * b.w - x * b.x - y * b.y - z * b.z, w * b.x + x * b.w + y * b.z - z * b.y,
-                w * b.y - x * b.z + y * b.w + z * b.x, w * b.z + x * b.y - y * b.x + z * b.w};
+        return {w * b.w - x * b.x - (z * b.z + y * b.y), x * b.w - z * b.y + (y * b.z + w * b.x),
+                y * b.w - x * b.z + (z * b.x + w * b.y), z * b.w - y * b.x + (x * b.y + w * b.z)};
     }
     constexpr Quaternion& operator*=(const Quaternion& b) { return *this = *this * b; }
 
