@@ -41,31 +41,42 @@ class Classic : public FilterBase<T> {
     constexpr Vec3<T> bias() const { return {T(0), T(0), T(0)}; }
 
     /// One sample: gyro in rad/s, accelerometer in g (any scale: it is normalised), dt in s.
+    /// Guards at the least cost (the M4F budget is 132 instructions): dt and the accelerometer
+    /// are checked first; a NaN, infinite or absurd gyro shows up as a non-usable |q|^2 at the
+    /// end, where the sample is rejected before anything is stored.
     UpdateResult update(const Vec3<T>& gyro_rad_s, const Vec3<T>& accel_g, T dt_s) {
-        if (!this->accept(gyro_rad_s, accel_g, dt_s, c_.max_dt)) {
+        const Vec3<T>& g = gyro_rad_s;
+        const Vec3<T>& a = accel_g;
+        const typename A::Norm2 a2 = A::sq3(a.x, a.y, a.z);
+        if (!(dt_s > T(0)) || c_.max_dt < dt_s || !A::below(a2, this->accel_limit2)) {
             ++this->rejected_;
             return UpdateResult::rejected;
         }
         if (!this->initialised_) {
+            if (!A::below(A::sq3(g.x, g.y, g.z), this->gyro_limit2)) {
+                ++this->rejected_;
+                return UpdateResult::rejected;
+            }
             if (c_.init_from_accel) {
-                this->q_ = this->from_accel(accel_g.x, accel_g.y, accel_g.z);
+                this->q_ = this->from_accel(a.x, a.y, a.z);
             }
             this->initialised_ = true;
         }
-        this->last_accel_ = accel_g;
-        T ax = accel_g.x, ay = accel_g.y, az = accel_g.z;
-        Quaternion<T> step{T(0), T(0), T(0), T(0)};
+        Quaternion<T> p = madgwick_predict(this->q_, g.x, g.y, g.z, dt_s * A::constant(0.5));
         UpdateResult result = UpdateResult::gyro_only;
-        if (A::normalize3(ax, ay, az)) {
-            Quaternion<T> s = madgwick_gradient(this->q_, ax, ay, az);
-            if (A::normalize4(s.w, s.x, s.y, s.z)) {
-                const T k = c_.beta * dt_s;
-                step = {s.w * k, s.x * k, s.y * k, s.z * k};
+        if (A::positive(a2)) {
+            const typename A::InvNorm r = A::inv_norm(a2);
+            const Quaternion<T> s =
+                madgwick_gradient(this->q_, A::apply(a.x, r), A::apply(a.y, r), A::apply(a.z, r));
+            if (madgwick_correct<T, A>(p, s, c_.beta * dt_s)) {
                 result = UpdateResult::corrected;
             }
         }
-        madgwick_integrate<T, A>(this->q_, gyro_rad_s.x, gyro_rad_s.y, gyro_rad_s.z, step,
-                                 dt_s * A::constant(0.5));
+        if (!madgwick_normalize<T, A>(this->q_, p)) {
+            ++this->rejected_;
+            return UpdateResult::rejected;
+        }
+        this->last_accel_ = a;
         return result;
     }
 

@@ -47,18 +47,17 @@ class FilterBase {
   protected:
     /// Inclination from one accelerometer direction: the shortest arc taking a to earth up,
     /// q = normalise(1 + a.z, a x z) for unit a (heading 0). a = -z gives 180 deg about x.
-    static constexpr Quaternion<T> from_accel(T ax, T ay, T az) {
+    static Quaternion<T> from_accel(T ax, T ay, T az) {
         if (!A::normalize3(ax, ay, az)) {
             return Quaternion<T>::identity();
         }
-        T w = T(1) + az;
-        T x = ay;
-        T y = -ax;
-        T z = T(0);
-        if (!A::normalize4(w, x, y, z)) {
+        const T w = T(1) + az;
+        const typename A::Norm2 n2 = A::sq4(w, ay, ax, T(0));
+        if (!A::positive(n2)) {
             return {T(0), T(1), T(0), T(0)};
         }
-        return {w, x, y, z};
+        const typename A::InvNorm r = A::inv_norm(n2);
+        return {A::apply(w, r), A::apply(ay, r), A::apply(-ax, r), T(0)};
     }
 
     /// Inputs beyond these are rejected (float): |gyro| < 100 rad/s (5730 deg/s, 2.9 x the
@@ -67,10 +66,11 @@ class FilterBase {
     static constexpr float gyro_limit2 = 1.0e4f;
     static constexpr float accel_limit2 = 1.0e4f;
 
-    /// True when the sample may be used: finite and bounded values, 0 < dt <= max_dt.
-    static constexpr bool accept(const Vec3<T>& g, const Vec3<T>& a, T dt, T max_dt) {
-        return A::bounded(g.x, g.y, g.z, gyro_limit2) && A::bounded(a.x, a.y, a.z, accel_limit2) &&
-               dt > T(0) && !(max_dt < dt);
+    /// True when the sample may be used: finite and bounded values (squared norms g2 of the
+    /// gyro, a2 of the accelerometer), 0 < dt <= max_dt.
+    static FUSION_INLINE bool accept(typename A::Norm2 g2, typename A::Norm2 a2, T dt, T max_dt) {
+        return A::below(g2, gyro_limit2) && A::below(a2, accel_limit2) && dt > T(0) &&
+               !(max_dt < dt);
     }
 
     void reset_base() {

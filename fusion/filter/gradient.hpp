@@ -2,51 +2,72 @@
 // The Madgwick (2010) IMU filter's two shared steps, written once over the scalar type T.
 //
 // Source: S. Madgwick, "An efficient orientation filter for inertial and inertial/magnetic sensor
-// arrays", internal report, 2010, and its reference C code (x-io MadgwickAHRS.c,
-// MadgwickAHRSupdateIMU). This is the 2010 gradient-descent filter, NOT the thesis (chapter 7)
-// complementary filter that x-io Fusion implements.
+// arrays", internal report, 2010 (eq. 25-26, 42-43), and its reference C code (x-io
+// MadgwickAHRS.c, MadgwickAHRSupdateIMU). This is the 2010 gradient-descent filter, NOT the
+// thesis (chapter 7) complementary filter that x-io Fusion implements.
 //
 // Quaternion q = (q0, q1, q2, q3) maps sensor vectors to the earth frame (fusion/quaternion.hpp).
 // Objective (report eq. 25 with earth gravity d = (0, 0, 1)): f(q, a) = q* (0,d) q - a, the
-// predicted gravity in the sensor frame minus the normalised accelerometer reading a; its
-// gradient J^T f (report eq. 20-21) written out term by term exactly as in the reference code.
+// predicted gravity in the sensor frame minus the normalised accelerometer reading a:
+//   f = (2(q1 q3 - q0 q2) - ax, 2(q0 q1 + q2 q3) - ay, 1 - 2(q1^2 + q2^2) - az)
+// and its gradient J^T f with the Jacobian of eq. 26. Multiplied out, J^T f is term for term the
+// polynomial of the reference code (s0 = 4q0q2^2 + 2q2ax + 4q0q1^2 - 2q1ay, ...); the factored
+// form here needs 16 instead of about 40 multiplications.
+#include "fusion/filter/arith.hpp"
 #include "fusion/quaternion.hpp"
 
 namespace fusion::filter {
 
-/// Gradient J^T f of the IMU objective at unit q for a unit accelerometer direction (ax, ay, az).
-/// Not normalised. Madgwick 2010 eq. (25)/(20)-(21); identical terms to MadgwickAHRSupdateIMU.
+/// Half the gradient, J^T f / 2, at unit q for a unit accelerometer direction (ax, ay, az). The
+/// filters use only its direction (normalised step), so the factor 1/2 changes nothing.
 template <class T>
-constexpr Quaternion<T> madgwick_gradient(const Quaternion<T>& q, T ax, T ay, T az) {
-    const T two = T(2);
-    const T four = T(4);
-    const T eight = T(8);
+FUSION_INLINE constexpr Quaternion<T> madgwick_gradient(const Quaternion<T>& q, T ax, T ay, T az) {
     const T q0 = q.w, q1 = q.x, q2 = q.y, q3 = q.z;
-    const T _2q0 = two * q0, _2q1 = two * q1, _2q2 = two * q2, _2q3 = two * q3;
-    const T _4q0 = four * q0, _4q1 = four * q1, _4q2 = four * q2;
-    const T _8q1 = eight * q1, _8q2 = eight * q2;
-    const T q0q0 = q0 * q0, q1q1 = q1 * q1, q2q2 = q2 * q2, q3q3 = q3 * q3;
-    return {_4q0 * q2q2 + _2q2 * ax + _4q0 * q1q1 - _2q1 * ay,
-            _4q1 * q3q3 - _2q3 * ax + four * q0q0 * q1 - _2q0 * ay - _4q1 + _8q1 * q1q1 +
-                _8q1 * q2q2 + _4q1 * az,
-            four * q0q0 * q2 + _2q0 * ax + _4q2 * q3q3 - _2q3 * ay - _4q2 + _8q2 * q1q1 +
-                _8q2 * q2q2 + _4q2 * az,
-            four * q1q1 * q3 - _2q1 * ax + four * q2q2 * q3 - _2q2 * ay};
+    const T f1 = (q1 * q3 - q0 * q2) + (q1 * q3 - q0 * q2) - ax;
+    const T f2 = (q0 * q1 + q2 * q3) + (q0 * q1 + q2 * q3) - ay;
+    const T n12 = q1 * q1 + q2 * q2;
+    const T f3 = T(1) - (n12 + n12) - az;
+    const T f3x2 = f3 + f3;
+    // J^T / 2 = [ -q2 q1 0 ; q3 q0 -2q1 ; -q0 q3 -2q2 ; q1 q2 0 ] (rows: s0..s3)
+    return {q1 * f2 - q2 * f1, q3 * f1 + q0 * f2 - q1 * f3x2, q3 * f2 - q0 * f1 - q2 * f3x2,
+            q1 * f1 + q2 * f2};
 }
 
-/// One integration step: q <- normalise(q + (q (x) (0, w) / 2) dt - step * s_hat), with
-/// half_dt = dt / 2 and step = beta dt (report eq. 42-43, the reference code's order).
-/// A zero result (impossible for unit q and finite input) leaves q unchanged.
+/// The gyro part of one step: q + q (x) (0, w dt / 2) (report eq. 42), not yet normalised.
+template <class T>
+FUSION_INLINE constexpr Quaternion<T> madgwick_predict(const Quaternion<T>& p, T wx, T wy, T wz,
+                                                       T half_dt) {
+    const T hx = wx * half_dt, hy = wy * half_dt, hz = wz * half_dt;
+    return {p.w - (p.x * hx + p.y * hy + p.z * hz), p.x + (p.w * hx + p.y * hz - p.z * hy),
+            p.y + (p.w * hy - p.x * hz + p.z * hx), p.z + (p.w * hz + p.x * hy - p.y * hx)};
+}
+
+/// The correction of one step (eq. 43): p <- p - gain dt s / |s|, the normalised gradient
+/// step. False (p unchanged) when s is exactly zero.
 template <class T, class A>
-void madgwick_integrate(Quaternion<T>& q, T wx, T wy, T wz, const Quaternion<T>& s_step, T half_dt) {
-    const Quaternion<T> p = q;
-    T w = p.w + (-p.x * wx - p.y * wy - p.z * wz) * half_dt - s_step.w;
-    T x = p.x + (p.w * wx + p.y * wz - p.z * wy) * half_dt - s_step.x;
-    T y = p.y + (p.w * wy - p.x * wz + p.z * wx) * half_dt - s_step.y;
-    T z = p.z + (p.w * wz + p.x * wy - p.y * wx) * half_dt - s_step.z;
-    if (A::normalize4(w, x, y, z)) {
-        q = {w, x, y, z};
+FUSION_INLINE bool madgwick_correct(Quaternion<T>& p, const Quaternion<T>& s, T gain_dt) {
+    const typename A::Norm2 n2 = A::sq4(s.w, s.x, s.y, s.z);
+    if (!A::positive(n2)) {
+        return false;
     }
+    const typename A::InvNorm r = A::inv_norm(n2, gain_dt);
+    p = {p.w - A::apply(s.w, r), p.x - A::apply(s.x, r), p.y - A::apply(s.y, r),
+         p.z - A::apply(s.z, r)};
+    return true;
+}
+
+/// q <- p / |p|. Returns false, q unchanged, when |p|^2 is zero, NaN or infinite: the sample
+/// carried a non-finite or absurd value (this is where the guard catches a NaN gyro or
+/// accelerometer: NaN propagates into p, and one comparison sees it).
+template <class T, class A>
+FUSION_INLINE bool madgwick_normalize(Quaternion<T>& q, const Quaternion<T>& p) {
+    const typename A::Norm2 n2 = A::sq4(p.w, p.x, p.y, p.z);
+    if (!A::usable(n2)) {
+        return false;
+    }
+    const typename A::InvNorm r = A::inv_norm(n2);
+    q = {A::apply(p.w, r), A::apply(p.x, r), A::apply(p.y, r), A::apply(p.z, r)};
+    return true;
 }
 
 } // namespace fusion::filter

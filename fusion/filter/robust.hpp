@@ -97,7 +97,7 @@ class Robust : public FilterBase<T> {
     UpdateResult update(const Vec3<T>& gyro_rad_s, const Vec3<T>& accel_g, T dt_s) {
         const Vec3<T>& g = gyro_rad_s;
         const Vec3<T>& a = accel_g;
-        if (!this->accept(g, a, dt_s, c_.max_dt)) {
+        if (!this->accept(A::sq3(g.x, g.y, g.z), A::sq3(a.x, a.y, a.z), dt_s, c_.max_dt)) {
             ++this->rejected_;
             return UpdateResult::rejected;
         }
@@ -112,26 +112,26 @@ class Robust : public FilterBase<T> {
             detect_rest(g, a, dt_s);
         }
 
-        T rx = ref_.x, ry = ref_.y, rz = ref_.z;
-        Quaternion<T> step{T(0), T(0), T(0), T(0)};
+        Quaternion<T> p = madgwick_predict(this->q_, wx, wy, wz, dt_s * A::constant(0.5));
         UpdateResult result = UpdateResult::gyro_only;
-        if (A::normalize3(rx, ry, rz)) {
-            Quaternion<T> s = madgwick_gradient(this->q_, rx, ry, rz);
-            if (A::normalize4(s.w, s.x, s.y, s.z)) {
-                const T k = gain * dt_s;
-                step = {s.w * k, s.x * k, s.y * k, s.z * k};
+        const typename A::Norm2 r2 = A::sq3(ref_.x, ref_.y, ref_.z);
+        if (A::positive(r2)) {
+            const typename A::InvNorm r = A::inv_norm(r2);
+            const Quaternion<T> s = madgwick_gradient(this->q_, A::apply(ref_.x, r),
+                                                      A::apply(ref_.y, r), A::apply(ref_.z, r));
+            if (madgwick_correct<T, A>(p, s, gain * dt_s)) {
                 result = UpdateResult::corrected;
                 if (c_.zeta > T(0)) {
                     zeta_step(s, dt_s);
                 }
             }
         }
-        madgwick_integrate<T, A>(this->q_, wx, wy, wz, step, dt_s * A::constant(0.5));
+        madgwick_normalize<T, A>(this->q_, p); // inputs are bounded here: always usable
         return result;
     }
 
   private:
-    void start(const Vec3<T>& g, const Vec3<T>& a) {
+    FUSION_INLINE void start(const Vec3<T>& g, const Vec3<T>& a) {
         if (c_.init_from_accel) {
             this->q_ = this->from_accel(a.x, a.y, a.z);
         }
@@ -142,7 +142,7 @@ class Robust : public FilterBase<T> {
     }
 
     /// Start-up ramp (and over-range recovery): gain - slope * elapsed, down to beta.
-    T gain_now(const Vec3<T>& g, T dt) {
+    FUSION_INLINE T gain_now(const Vec3<T>& g, T dt) {
         if (c_.gyro_limit > T(0) && (c_.gyro_limit < g.x || g.x < -c_.gyro_limit ||
                                      c_.gyro_limit < g.y || g.y < -c_.gyro_limit ||
                                      c_.gyro_limit < g.z || g.z < -c_.gyro_limit)) {
@@ -163,7 +163,7 @@ class Robust : public FilterBase<T> {
     }
 
     /// Reference low-pass in the gyro-integrated frame (see the header comment, part 2).
-    void update_reference(T wx, T wy, T wz, const Vec3<T>& a, T dt) {
+    FUSION_INLINE void update_reference(T wx, T wy, T wz, const Vec3<T>& a, T dt) {
         if (!(c_.inv_accel_tau > T(0)) || flags_.recovering) {
             ref_ = a; // no filtered reference, or its gyro transport was over range
             return;
@@ -187,7 +187,7 @@ class Robust : public FilterBase<T> {
     }
 
     /// Rest detector and bias update at rest (settings: rest_*).
-    void detect_rest(const Vec3<T>& g, const Vec3<T>& a, T dt) {
+    FUSION_INLINE void detect_rest(const Vec3<T>& g, const Vec3<T>& a, T dt) {
         const T k = dt * c_.inv_rest_lpf_tau;
         gyro_mean_ += (g - gyro_mean_) * k;
         accel_mean_ += (a - accel_mean_) * k; // sensor frame: independent of the bias estimate
@@ -207,13 +207,15 @@ class Robust : public FilterBase<T> {
         bias_ += (gyro_mean_ - bias_) * (dt * c_.inv_rest_bias_tau);
     }
 
-    /// Madgwick 2010 eq. 47-48: w_eps = 2 q* (x) s_hat (vector part), bias += zeta w_eps dt.
-    void zeta_step(const Quaternion<T>& s, T dt) {
+    /// Madgwick 2010 eq. 47-48: w_eps = 2 q* (x) s_hat (vector part), bias += zeta w_eps dt,
+    /// for the unnormalised gradient s (q* (x) s is linear in s: normalise after the product).
+    FUSION_INLINE void zeta_step(const Quaternion<T>& s, T dt) {
         const Quaternion<T>& q = this->q_;
-        const T k = A::constant(2.0) * c_.zeta * dt;
-        bias_.x += k * (q.w * s.x - q.x * s.w - q.y * s.z + q.z * s.y);
-        bias_.y += k * (q.w * s.y + q.x * s.z - q.y * s.w - q.z * s.x);
-        bias_.z += k * (q.w * s.z - q.x * s.y + q.y * s.x - q.z * s.w);
+        const typename A::InvNorm r =
+            A::inv_norm(A::sq4(s.w, s.x, s.y, s.z), A::constant(2.0) * c_.zeta * dt);
+        bias_.x += A::apply(q.w * s.x - q.x * s.w - q.y * s.z + q.z * s.y, r);
+        bias_.y += A::apply(q.w * s.y + q.x * s.z - q.y * s.w - q.z * s.x, r);
+        bias_.z += A::apply(q.w * s.z - q.x * s.y + q.y * s.x - q.z * s.w, r);
     }
 
     Coefficients c_;

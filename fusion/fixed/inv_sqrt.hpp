@@ -9,6 +9,8 @@
 // Only shifts, adds and 64-bit multiplies: no divide, no float, no pointer punning.
 #include <cstdint>
 
+#include "fusion/fixed/inline.hpp"
+
 namespace fusion::fixed {
 
 namespace detail {
@@ -49,7 +51,7 @@ constexpr RsqrtTable make_rsqrt_table() {
 
 inline constexpr RsqrtTable rsqrt_table = make_rsqrt_table();
 
-constexpr int leading_zeros64(std::uint64_t v) {
+FUSION_INLINE constexpr int leading_zeros64(std::uint64_t v) {
 #if defined(__GNUC__)
     return v == 0 ? 64 : __builtin_clzll(v);
 #else
@@ -69,7 +71,7 @@ struct Rsqrt {
 };
 
 /// 1/sqrt(n) for n >= 1 (n == 0 gives {0, 0}: the caller must treat zero itself).
-constexpr Rsqrt inv_sqrt_u64(std::uint64_t n) {
+FUSION_INLINE constexpr Rsqrt inv_sqrt_u64(std::uint64_t n) {
     if (n == 0) {
         return {0, 0};
     }

@@ -10,14 +10,16 @@
 // Right shifts of negative values are arithmetic (GCC/Clang documented behaviour, C++20 mandates it).
 #include <cstdint>
 
+#include "fusion/fixed/inline.hpp"
+
 namespace fusion::fixed {
 
 namespace detail {
-constexpr std::int32_t saturate32(std::int64_t v) {
+FUSION_INLINE constexpr std::int32_t saturate32(std::int64_t v) {
     return v > INT32_MAX ? INT32_MAX : (v < INT32_MIN ? INT32_MIN : static_cast<std::int32_t>(v));
 }
 /// Rounded arithmetic right shift of an int64 by s >= 1 bits.
-constexpr std::int64_t round_shift(std::int64_t v, int s) {
+FUSION_INLINE constexpr std::int64_t round_shift(std::int64_t v, int s) {
     return (v + (std::int64_t{1} << (s - 1))) >> s;
 }
 } // namespace detail
@@ -68,21 +70,21 @@ class Q {
         }
     }
 
-    constexpr Q operator-() const { return from_raw(detail::saturate32(-static_cast<std::int64_t>(raw_))); }
-    friend constexpr Q operator+(Q a, Q b) {
+    FUSION_INLINE constexpr Q operator-() const { return from_raw(detail::saturate32(-static_cast<std::int64_t>(raw_))); }
+    friend FUSION_INLINE constexpr Q operator+(Q a, Q b) {
         return from_raw(detail::saturate32(static_cast<std::int64_t>(a.raw_) + b.raw_));
     }
-    friend constexpr Q operator-(Q a, Q b) {
+    friend FUSION_INLINE constexpr Q operator-(Q a, Q b) {
         return from_raw(detail::saturate32(static_cast<std::int64_t>(a.raw_) - b.raw_));
     }
     /// Product rounded to nearest, saturated (int64 intermediate).
-    friend constexpr Q operator*(Q a, Q b) {
+    friend FUSION_INLINE constexpr Q operator*(Q a, Q b) {
         return from_raw(detail::saturate32(
             detail::round_shift(static_cast<std::int64_t>(a.raw_) * b.raw_, F)));
     }
-    constexpr Q& operator+=(Q b) { return *this = *this + b; }
-    constexpr Q& operator-=(Q b) { return *this = *this - b; }
-    constexpr Q& operator*=(Q b) { return *this = *this * b; }
+    FUSION_INLINE constexpr Q& operator+=(Q b) { return *this = *this + b; }
+    FUSION_INLINE constexpr Q& operator-=(Q b) { return *this = *this - b; }
+    FUSION_INLINE constexpr Q& operator*=(Q b) { return *this = *this * b; }
 
     friend constexpr bool operator<(Q a, Q b) { return a.raw_ < b.raw_; }
     friend constexpr bool operator>(Q a, Q b) { return a.raw_ > b.raw_; }

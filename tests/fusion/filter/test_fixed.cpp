@@ -57,9 +57,10 @@ TEST(FixedNormalize, SmallVectorsKeepFullPrecision) {
     ASSERT_TRUE(A::normalize3(x, y, z));
     EXPECT_NEAR(x.to_double(), 0.6, 3e-3); // inputs carry only ~500 LSB
     EXPECT_NEAR(y.to_double(), -0.8, 3e-3);
-    Q24 w = Q24(1), a = Q24(1), b = Q24(1), c = Q24(1);
-    ASSERT_TRUE(A::normalize4(w, a, b, c));
-    EXPECT_NEAR(w.to_double(), 0.5, 1e-7);
+    const auto r = A::inv_norm(A::sq4(Q24(1), Q24(1), Q24(1), Q24(1))); // |v| = 2
+    EXPECT_NEAR(A::apply(Q24(1), r).to_double(), 0.5, 1e-7);
+    const auto rk = A::inv_norm(A::sq4(Q24(1), Q24(1), Q24(1), Q24(1)), Q24::from_double(1e-4));
+    EXPECT_NEAR(A::apply(Q24(1), rk).to_double(), 0.5e-4, 1e-7); // gain folded in
     Q24 zx{}, zy{}, zz{};
     EXPECT_FALSE(A::normalize3(zx, zy, zz));
 }
