@@ -63,12 +63,19 @@ constexpr std::size_t frame_payload(const std::uint8_t* payload, std::size_t n, 
 }
 } // namespace detail
 
+namespace detail {
+/// encode_sample_frame into any buffer of at least kSampleFrameSize bytes.
+constexpr std::size_t encode_sample_frame_to(const Sample& s, std::uint8_t* out) {
+    std::uint8_t payload[kSamplePayloadSize] = {};
+    serialize_sample(s, payload);
+    return frame_payload(payload, kSamplePayloadSize, out, kSampleFrameSize);
+}
+} // namespace detail
+
 /// Encodes one sample frame as it goes on the wire (COBS + delimiter). Always kSampleFrameSize.
 constexpr std::size_t encode_sample_frame(const Sample& s,
                                           std::uint8_t (&out)[kSampleFrameSize]) {
-    std::uint8_t payload[kSamplePayloadSize] = {};
-    serialize_sample(s, payload);
-    return detail::frame_payload(payload, kSamplePayloadSize, out, kSampleFrameSize);
+    return detail::encode_sample_frame_to(s, out);
 }
 
 /// Encodes a text message (command reply, status) as a message frame; text beyond

@@ -12,20 +12,44 @@ namespace protocol {
 /// Longest decimal text of a uint64_t ("18446744073709551615").
 inline constexpr std::size_t kMaxDecDigits = 20;
 
+/// n / 10 with shifts and adds, exact for every uint32_t: H. S. Warren, "Hacker's Delight",
+/// 2nd ed., section 10-8, figure 10-12 (divu10).
+constexpr std::uint32_t div10_shift_add(std::uint32_t n) {
+    std::uint32_t q = (n >> 1U) + (n >> 2U); // n * 0.75, then * (1 + 2^-4)(1 + 2^-8)(1 + 2^-16)
+    q += q >> 4U;
+    q += q >> 8U;
+    q += q >> 16U;
+    q >>= 3U; // q = n / 10 or n / 10 - 1
+    const std::uint32_t r = n - ((q << 2U) + q) * 2U;
+    return q + (r > 9U ? 1U : 0U);
+}
+
+/// n / 10: div10_shift_add on Arm cores without a divide instruction (Cortex-M0, where the
+/// library call __aeabi_uidivmod costs tens of instructions per digit), else a plain division
+/// (UDIV on Cortex-M3/M4, a multiply on host compilers).
+constexpr std::uint32_t div10(std::uint32_t n) {
+#if defined(__ARM_ARCH) && !defined(__ARM_FEATURE_IDIV)
+    return div10_shift_add(n);
+#else
+    return n / 10U;
+#endif
+}
+
 /// Writes `value` in decimal. `out` must hold kMaxDecDigits characters.
 constexpr std::size_t format_u64(char* out, std::uint64_t value) {
     char reversed[kMaxDecDigits] = {};
     std::size_t n = 0;
     // 64-bit division is a library call on 32-bit cores (__aeabi_uldivmod): use it only for the
-    // digits above 32 bits, then finish with 32-bit division.
+    // digits above 32 bits, then finish with div10.
     while (value > 0xFFFFFFFFU) {
         reversed[n++] = static_cast<char>('0' + static_cast<int>(value % 10U));
         value /= 10U;
     }
     auto low = static_cast<std::uint32_t>(value);
     do {
-        reversed[n++] = static_cast<char>('0' + static_cast<int>(low % 10U));
-        low /= 10U;
+        const std::uint32_t q = div10(low);
+        reversed[n++] = static_cast<char>('0' + static_cast<int>(low - q * 10U));
+        low = q;
     } while (low != 0U);
     for (std::size_t i = 0; i < n; ++i) {
         out[i] = reversed[n - 1 - i];
@@ -64,8 +88,8 @@ inline constexpr std::size_t kMaxFixedChars = 1 + kMaxDecDigits + 1 + kMaxDecima
 
 namespace detail {
 
-constexpr std::uint64_t pow10_u64(unsigned n) {
-    std::uint64_t p = 1;
+constexpr std::uint32_t pow10_u32(unsigned n) { // n <= 9
+    std::uint32_t p = 1;
     for (unsigned i = 0; i < n; ++i) {
         p *= 10U;
     }
@@ -74,43 +98,57 @@ constexpr std::uint64_t pow10_u64(unsigned n) {
 
 /// Writes (negative ? -1 : 1) * mantissa * 2^exp2 with exactly `decimals` places, rounded to
 /// nearest with ties to even on the exact binary value (what glibc's printf("%.*f") does).
-/// mantissa < 2^32 and decimals <= kMaxDecimals keep mantissa * 10^decimals below 2^62.
-/// Returns 0 (nothing written) when the scaled value does not fit in 64 bits.
-/// A value that rounds to zero is written without a sign ("0.000", never "-0.000").
+/// Needs mantissa < 2^32 and decimals <= kMaxDecimals. Returns 0 (nothing written) when
+/// |value| * 10^decimals >= 2^64. A value that rounds to zero is written without a sign.
+/// The integer and fraction parts are split with shifts, so no 64-bit division is needed: the
+/// fraction bits f (< 2^32) times 10^decimals (< 2^30) stay below 2^62 and are rounded by shift.
 constexpr std::size_t format_binary_fixed(char* out, bool negative, std::uint64_t mantissa,
                                           int exp2, unsigned decimals) {
-    const std::uint64_t scale = pow10_u64(decimals);
-    std::uint64_t scaled = mantissa * scale;
-    if (exp2 < 0) {
-        const unsigned shift = static_cast<unsigned>(-exp2);
-        if (shift >= 63U) {
-            scaled = 0; // scaled < 2^62 is below half a unit: rounds to 0
-        } else {
-            const std::uint64_t rem = scaled & ((std::uint64_t{1} << shift) - 1U);
-            const std::uint64_t half = std::uint64_t{1} << (shift - 1U);
-            scaled >>= shift;
-            if (rem > half || (rem == half && (scaled & 1U) != 0U)) {
-                ++scaled;
-            }
-        }
-    } else if (exp2 > 0) {
-        const unsigned shift = static_cast<unsigned>(exp2);
-        if (shift >= 64U || scaled > (~std::uint64_t{0} >> shift)) {
+    const std::uint32_t scale = pow10_u32(decimals);
+    std::uint64_t int_part = 0;
+    std::uint32_t fraction = 0;
+    if (exp2 >= 0) { // an integer: no fraction digits to round
+        const auto shift = static_cast<unsigned>(exp2);
+        if (shift >= 64U || mantissa * scale > (~std::uint64_t{0} >> shift)) {
             return 0;
         }
-        scaled <<= shift;
+        int_part = mantissa << shift;
+    } else {
+        const auto shift = static_cast<unsigned>(-exp2);
+        std::uint64_t fraction_bits = mantissa;
+        if (shift < 64U) {
+            int_part = mantissa >> shift;
+            fraction_bits = mantissa & ((std::uint64_t{1} << shift) - 1U);
+        }
+        const std::uint64_t scaled = fraction_bits * scale; // < 2^62
+        std::uint64_t q = 0;
+        if (shift < 63U) { // for shift >= 63, scaled < 2^62 is below half a unit: rounds to 0
+            q = scaled >> shift;
+            const std::uint64_t rem = scaled & ((std::uint64_t{1} << shift) - 1U);
+            const std::uint64_t half = std::uint64_t{1} << (shift - 1U);
+            // Parity of the whole scaled value: int_part * 10^decimals is even unless decimals = 0.
+            const std::uint64_t last = decimals == 0U ? int_part : q;
+            if (rem > half || (rem == half && (last & 1U) != 0U)) {
+                ++q;
+            }
+        }
+        if (q == scale) { // rounded up into the next integer (e.g. 0.9999 -> "1.00")
+            ++int_part;
+            q = 0;
+        }
+        fraction = static_cast<std::uint32_t>(q);
     }
     std::size_t n = 0;
-    if (negative && scaled != 0U) {
+    if (negative && (int_part != 0U || fraction != 0U)) {
         out[n++] = '-';
     }
-    n += format_u64(out + n, scaled / scale);
+    n += format_u64(out + n, int_part);
     if (decimals > 0U) {
         out[n++] = '.';
-        auto fraction = static_cast<std::uint32_t>(scaled % scale); // < 10^9
         for (unsigned i = decimals; i > 0U; --i) {
-            out[n + i - 1U] = static_cast<char>('0' + static_cast<int>(fraction % 10U));
-            fraction /= 10U;
+            const std::uint32_t q = div10(fraction);
+            out[n + i - 1U] = static_cast<char>('0' + static_cast<int>(fraction - q * 10U));
+            fraction = q;
         }
         n += decimals;
     }

@@ -40,8 +40,8 @@ constexpr std::size_t copy_out(const std::uint8_t (&bytes)[N], std::size_t n,
 constexpr std::size_t encode_output(OutputMode mode, const Sample& s, const TextOptions& text,
                                     const EulerDeg* euler, std::uint8_t (&out)[kMaxOutputBytes]) {
     if (mode == OutputMode::Binary) {
-        std::uint8_t frame[kSampleFrameSize] = {};
-        return detail::copy_out(frame, encode_sample_frame(s, frame), out);
+        static_assert(kSampleFrameSize <= kMaxOutputBytes, "output buffer too small");
+        return detail::encode_sample_frame_to(s, out);
     }
     char line[kMaxTextLine] = {};
     return detail::copy_out(line, encode_text_line(s, text, euler, line), out);

@@ -120,3 +120,23 @@ TEST(FormatIntegers, KeepTheirBehaviour) {
 }
 
 } // namespace
+
+namespace {
+
+TEST(Div10ShiftAdd, MatchesIntegerDivisionAtEdgesAndOnASweep) {
+    for (std::uint32_t n : {0U, 1U, 9U, 10U, 11U, 99U, 100U, 0x7FFFFFFFU, 0x80000000U,
+                            4294967289U, 4294967290U, 4294967295U}) {
+        EXPECT_EQ(protocol::div10_shift_add(n), n / 10U) << n;
+    }
+    // Every value below 2^22, then a stride through the rest (the whole 2^32 range was checked
+    // once exhaustively with an -O2 loop: 0 mismatches).
+    for (std::uint32_t n = 0; n < (1U << 22); ++n) {
+        ASSERT_EQ(protocol::div10_shift_add(n), n / 10U) << n;
+    }
+    for (std::uint64_t n = 1U << 22; n <= 0xFFFFFFFFULL; n += 997U) {
+        const auto v = static_cast<std::uint32_t>(n);
+        ASSERT_EQ(protocol::div10_shift_add(v), v / 10U) << v;
+    }
+}
+
+} // namespace
