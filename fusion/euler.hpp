@@ -54,19 +54,23 @@ struct EulerAxes {
     int first, second, third;
 };
 
+namespace detail {
+// Namespace-scope tables: a table local to the constexpr function would be copied to the stack
+// (memcpy) on every call at -Os.
+inline constexpr EulerAxes euler_axes_table[euler_sequence_count] = {
+    {0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0},
+    {0, 1, 0}, {0, 2, 0}, {1, 0, 1}, {1, 2, 1}, {2, 0, 2}, {2, 1, 2}};
+inline constexpr const char* euler_names_table[euler_sequence_count] = {
+    "XYZ", "XZY", "YXZ", "YZX", "ZXY", "ZYX", "XYX", "XZX", "YXY", "YZY", "ZXZ", "ZYZ"};
+} // namespace detail
+
 constexpr EulerAxes euler_axes(EulerSequence seq) {
-    constexpr EulerAxes table[euler_sequence_count] = {
-        {0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0},
-        {0, 1, 0}, {0, 2, 0}, {1, 0, 1}, {1, 2, 1}, {2, 0, 2}, {2, 1, 2}};
-    return table[static_cast<int>(seq)];
+    return detail::euler_axes_table[static_cast<int>(seq)];
 }
 
 /// Upper-case name of a sequence ("XYZ"), as SciPy spells intrinsic sequences.
 constexpr const char* euler_sequence_name(EulerSequence seq) {
-    constexpr const char* names[euler_sequence_count] = {"XYZ", "XZY", "YXZ", "YZX",
-                                                         "ZXY", "ZYX", "XYX", "XZX",
-                                                         "YXY", "YZY", "ZXZ", "ZYZ"};
-    return names[static_cast<int>(seq)];
+    return detail::euler_names_table[static_cast<int>(seq)];
 }
 
 constexpr bool is_proper_euler(EulerSequence seq) {

@@ -231,6 +231,30 @@ TEST(QuaternionToEulerFloat, RoundTripsAndFlagsGimbalLockWithoutNan) {
     }
 }
 
+TEST(QuaternionToEulerFloat, StaysWithinTwiceTheThresholdNearTheSingularity) {
+    Rng rng;
+    const float thr = fusion::gimbal_lock_threshold<float>();
+    for (const Case& c : all_cases()) {
+        SCOPED_TRACE(name_of(c));
+        for (double singular : singular_second_angles(c.seq)) {
+            for (double k : {0.5, 0.99, 3.0, 30.0}) {
+                const double offset = k * static_cast<double>(thr);
+                const double second = singular + (singular > 0.0 ? -offset : offset);
+                const EulerAngles<float> e{static_cast<float>(rng.uniform(-kPi, kPi)), static_cast<float>(second),
+                                           static_cast<float>(rng.uniform(-kPi, kPi))};
+                const fusion::Quaternionf q = fusion::from_euler(c.seq, c.convention, e);
+                const fusion::EulerResult<float> r = fusion::to_euler(c.seq, c.convention, q);
+                const fusion::Quaternionf back = fusion::from_euler(c.seq, c.convention, r.angles);
+                const float tol = r.gimbal_lock ? 2.0F * thr + 1e-6F : 2e-6F;
+                ASSERT_LT(fusion::angular_distance(back, q), tol) << "offset " << offset;
+                if (offset > 2.0 * static_cast<double>(thr)) {
+                    ASSERT_FALSE(r.gimbal_lock) << "offset " << offset;
+                }
+            }
+        }
+    }
+}
+
 TEST(EulerClosedForm, MatchesHandComputedRotations) {
     const double h = std::sqrt(0.5);
     // Intrinsic ZYX (yaw, pitch, roll) = (90 deg, 0, 0): 90 deg about z.
