@@ -88,6 +88,23 @@ TEST(Slerp, IsStableForNearlyIdenticalInputs) {
     }
 }
 
+TEST(SlerpFloat, StaysWithinRoundingOfADoubleReferenceForCloseInputs) {
+    Rng rng;
+    for (double separation : {1e-1, 1e-2, 1e-3, 1e-4, 1e-5}) {
+        for (int n = 0; n < kCases; ++n) {
+            const fusion::Quaternionf af = maths_test::to_float(rng.rotation());
+            const Quaterniond a = maths_test::to_double(af);
+            const fusion::Quaternionf bf = maths_test::to_float(
+                a * fusion::from_rotation_vector(rng.unit_vector() * separation));
+            const double t = rng.uniform(0.0, 1.0);
+            const Quaterniond ref = fusion::slerp(a, maths_test::to_double(bf), t);
+            const fusion::Quaternionf q = fusion::slerp(af, bf, static_cast<float>(t));
+            ASSERT_LT(fusion::angular_distance(maths_test::to_double(q), ref), 3e-7)
+                << "separation " << separation;
+        }
+    }
+}
+
 TEST(Nlerp, FollowsTheSlerpPathWithUnitNorm) {
     Rng rng;
     for (int n = 0; n < kCases; ++n) {
