@@ -18,6 +18,7 @@ enum class ErrorCode : std::uint8_t {
     SilentReset,     ///< the periodic check found reset values: the sensor reset itself
     NotReady,        ///< no successful bring-up yet (or re-initialisation failed)
     NoData,          ///< the sample block holds no measurement (all 0x00 or 0xFF)
+    NoNewSample,     ///< read_new(): DATA_RDY_INT not set, no sample since the last one
     Implausible,     ///< a sample failed the plausibility check (temperature out of range)
     FifoOverflow,    ///< FIFO overflowed or nearly full: data lost, FIFO reset
     FifoMisaligned,  ///< FIFO count not a whole number of packets: FIFO reset
@@ -52,6 +53,7 @@ constexpr const char* to_string(ErrorCode c) {
     case ErrorCode::SilentReset: return "sensor reset itself";
     case ErrorCode::NotReady: return "not initialised";
     case ErrorCode::NoData: return "no measurement in sample block";
+    case ErrorCode::NoNewSample: return "no new sample yet";
     case ErrorCode::Implausible: return "implausible sample";
     case ErrorCode::FifoOverflow: return "FIFO overflow";
     case ErrorCode::FifoMisaligned: return "FIFO misaligned";

@@ -125,6 +125,26 @@ template <class Bus, class Clock> class Mpu6050 {
         return deliver(chip.value());
     }
 
+    /// Like read(), but only when the chip has a sample the caller has not seen: checks
+    /// INT_STATUS.DATA_RDY_INT first (needs `interrupt.data_ready`; the read clears it), so
+    /// polling faster than the sample rate never returns the same sample twice.
+    Result<Sample> read_new() {
+        if (!config_.interrupt.data_ready) {
+            return fail(ErrorCode::InvalidConfig, addr(Reg::INT_ENABLE));
+        }
+        if (const Status s = service(); !s.ok()) {
+            return hal::Err<Error>{s.error()};
+        }
+        const auto ready = data_ready();
+        if (!ready.ok()) {
+            return failed_read(ready.error());
+        }
+        if (!ready.value()) {
+            return fail(ErrorCode::NoNewSample, addr(Reg::INT_STATUS));
+        }
+        return read();
+    }
+
     /// One checked 14-byte burst in the chip frame (no remap), counted like read(); for the
     /// calibration and self-test, which work on chip axes. Needs a ready device.
     Result<RawSample> read_chip() {

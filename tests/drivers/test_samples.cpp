@@ -151,3 +151,82 @@ TEST(Mpu6050DataReady, ConfiguresTheInterruptPinAndReportsNewData) {
 }
 
 } // namespace
+
+namespace {
+
+TEST(Mpu6050DataReady, ReadNewNeverReturnsTheSameSampleTwice) {
+    mpu6050::Config config;
+    config.interrupt.data_ready = true;
+    hal::host::Mpu6050ModelOptions options;
+    options.stream_accel = mpu6050::AccelRange::G4;
+    options.stream_gyro = mpu6050::GyroRange::Dps500;
+    driver_test::Rig rig{config, options};
+    ASSERT_TRUE(rig.driver.init().ok());
+    std::vector<hal::host::ModelSample> s;
+    for (int i = 1; i <= 50; ++i) {
+        s.push_back({static_cast<std::int16_t>(i), 0, 8192, -3920, 0, 0, 0});
+    }
+    ASSERT_TRUE(rig.driver.data_ready().ok()); // clear the flag bring-up left
+    rig.model.serve(s);
+    int delivered = 0;
+    int last = 0;
+    // Poll four times per sample period.
+    for (int k = 0; k < 80; ++k) {
+        rig.clock.advance_us(rig.driver.sample_period_us() / 4);
+        const auto r = rig.driver.read_new();
+        if (r.ok()) {
+            EXPECT_GT(r.value().raw.accel[0], last);
+            last = r.value().raw.accel[0];
+            ++delivered;
+        } else {
+            EXPECT_EQ(r.error().code, mpu6050::ErrorCode::NoNewSample);
+        }
+    }
+    EXPECT_EQ(delivered, 20);
+    EXPECT_EQ(rig.driver.health().consecutive_failures, 0u) << "no new sample is not a failure";
+}
+
+TEST(Mpu6050DataReady, ReadNewNeedsTheDataReadyInterruptConfigured) {
+    driver_test::Rig rig;
+    ASSERT_TRUE(rig.driver.init().ok());
+    const auto r = rig.driver.read_new();
+    ASSERT_FALSE(r.ok());
+    EXPECT_EQ(r.error().code, mpu6050::ErrorCode::InvalidConfig);
+}
+
+TEST(Mpu6050Family, A6500ClassPartUsesItsOwnTemperatureFormula) {
+    hal::host::Mpu6050ModelOptions options;
+    options.who_am_i = 0x70;
+    mpu6050::Config config;
+    config.accept = mpu6050::AcceptSet::all_known();
+    driver_test::Rig rig{config, options};
+    ASSERT_TRUE(rig.driver.init().ok());
+    EXPECT_EQ(rig.driver.device().family, mpu6050::Family::Mpu6500);
+    rig.model.serve({{0, 0, 8192, 3339, 0, 0, 0}});
+    rig.clock.advance_us(rig.driver.sample_period_us());
+    const auto r = rig.driver.read();
+    ASSERT_TRUE(r.ok());
+    EXPECT_NEAR(r.value().si.temp_c, 31.0f, 1e-3f); // 3339 / 333.87 + 21
+}
+
+TEST(Mpu6050BringUpMachine, StepsDoOneTransactionEachAndAskForTheDatasheetWaits) {
+    driver_test::Rig rig;
+    rig.driver.start_bring_up();
+    std::uint64_t waited = 0;
+    int steps = 0;
+    mpu6050::BringUpStep s{mpu6050::BringUpStep::Kind::Pending, 0, {mpu6050::ErrorCode::NotReady}};
+    while (s.kind == mpu6050::BringUpStep::Kind::Pending && steps < 100) {
+        const std::size_t before = rig.transactions();
+        s = rig.driver.step();
+        EXPECT_LE(rig.transactions() - before, 1u) << "step " << steps;
+        rig.clock.delay_us(s.wait_us);
+        waited += s.wait_us;
+        ++steps;
+    }
+    ASSERT_EQ(s.kind, mpu6050::BringUpStep::Kind::Done);
+    EXPECT_TRUE(rig.driver.ready());
+    EXPECT_EQ(steps, static_cast<int>(rig.transactions()) + 1) << "only the skipped FIFO step is idle";
+    EXPECT_EQ(waited, 100'000u + 100'000u + 10'000u + 5'000u); // reset, path reset, wake, 1 period
+}
+
+} // namespace
