@@ -11,27 +11,25 @@
 
 namespace mpu6050 {
 
-/// 1.046^(code - 1) and (0.92/0.34)^((code - 1)/30) by repeated multiplication (no libm):
-/// (0.92/0.34)^(1/30) = 1.0337375617108926.
-constexpr float gyro_factory_trim_lsb(std::uint8_t g_test) {
-    if (g_test == 0) {
+/// start * factor^(code - 1), 0 for code 0 (no trim), by repeated multiplication (no libm).
+constexpr float trim_power(float start, float factor, std::uint8_t code) {
+    if (code == 0) {
         return 0.0f;
     }
-    float ft = 25.0f * 131.0f;
-    for (std::uint8_t i = 1; i < g_test; ++i) {
-        ft *= 1.046f;
+    float ft = start;
+    for (std::uint8_t i = 1; i < code; ++i) {
+        ft *= factor;
     }
     return ft;
 }
+/// Gyro FT = 25 * 131 * 1.046^(G_TEST - 1) LSB at +-250 dps.
+constexpr float gyro_factory_trim_lsb(std::uint8_t g_test) {
+    return trim_power(25.0f * 131.0f, 1.046f, g_test);
+}
+/// Accel FT = 4096 * 0.34 * (0.92/0.34)^((A_TEST - 1)/30) LSB at +-8 g;
+/// (0.92/0.34)^(1/30) = 1.0337375617108926.
 constexpr float accel_factory_trim_lsb(std::uint8_t a_test) {
-    if (a_test == 0) {
-        return 0.0f;
-    }
-    float ft = 4096.0f * 0.34f;
-    for (std::uint8_t i = 1; i < a_test; ++i) {
-        ft *= 1.0337375617108926f;
-    }
-    return ft;
+    return trim_power(4096.0f * 0.34f, 1.0337375617108926f, a_test);
 }
 
 /// The 5-bit trim codes from SELF_TEST_X/Y/Z/A (RM §4.1 register layout).
