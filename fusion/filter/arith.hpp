@@ -10,7 +10,11 @@
 //   nonzero(n2)            !(n2 <= 0): zero vector test that lets NaN through to usable()
 //   inv_norm(n2, k)        k / sqrt(n2) as InvNorm (k > 0 a gain folded into the normalisation)
 //   apply(c, r)            c * r: one component scaled by an InvNorm
-//   normalize3 / 4         scale to unit length; false (values unchanged) for the zero vector
+//   bound<B>(v)            fixed: saturate to B bits (explicit input saturation); float: v
+//   dot2 / dot3            a b + c d (+ e f); fixed point rounds once
+//   half(v)                v / 2 (fixed: a rounded shift instead of a multiply)
+//   norm2_constant(v)      a squared-norm threshold in Norm2 units
+//   normalize3             scale to unit length; false (values unchanged) for the zero vector
 // Exact square root for float (std::sqrt: vsqrt.f32 on the M4F with -fno-math-errno); fixed point
 // uses the integer inverse square root of fusion/fixed/inv_sqrt.hpp on the exact int64 sum of
 // squares, so small vectors (a converged gradient of 1e-4) keep full precision.
@@ -31,6 +35,7 @@ template <>
 struct Arith<float> {
     using Norm2 = float;
     using InvNorm = float;
+    using InvNormScaled = float;
     static constexpr float constant(double v) { return static_cast<float>(v); }
     static constexpr float from_settings(float v) { return v; }
     static FUSION_INLINE float sq3(float x, float y, float z) { return x * x + y * y + z * z; }
@@ -47,6 +52,18 @@ struct Arith<float> {
     static FUSION_INLINE bool nonzero(float n2) { return !(n2 <= 0.0f); }
     static FUSION_INLINE float inv_norm(float n2, float k = 1.0f) { return k / std::sqrt(n2); }
     static FUSION_INLINE float apply(float c, float r) { return c * r; }
+    /// Input bounding for fixed point; float keeps its values (its guard rejects instead).
+    template <int B>
+    static FUSION_INLINE float bound(float v) { return v; }
+    static constexpr bool bounds_inputs = false;
+    static FUSION_INLINE float half(float v) { return v * 0.5f; }
+    static FUSION_INLINE float dot2(float a, float b, float c, float d) { return a * b + c * d; }
+    static FUSION_INLINE float dot3(float a, float b, float c, float d, float e, float f) {
+        return a * b + c * d + e * f;
+    }
+    static constexpr float norm2_constant(double v) { return static_cast<float>(v); }
+    /// Largest dt the variant accepts (its headroom analysis assumes it).
+    static constexpr float dt_limit = 100.0f;
     static FUSION_INLINE bool normalize3(float& x, float& y, float& z) {
         const float n2 = sq3(x, y, z);
         if (!positive(n2)) {
@@ -64,7 +81,6 @@ template <int F>
 struct Arith<fixed::Q<F>> {
     using Q = fixed::Q<F>;
     using Norm2 = std::uint64_t; ///< sum of raw^2 = |v|^2 * 2^(2F), exact
-    using InvNorm = fixed::Rsqrt;
     static constexpr Q constant(double v) { return Q::from_double(v); }
     /// Settings are floats in natural units; this conversion is for constexpr settings (or host).
     static constexpr Q from_settings(float v) { return Q::from_double(static_cast<double>(v)); }
@@ -79,44 +95,74 @@ struct Arith<fixed::Q<F>> {
     static FUSION_INLINE std::uint64_t sq4(Q w, Q x, Q y, Q z) {
         return square(w) + square(x) + square(y) + square(z);
     }
+    /// Explicit saturation at the filter's entry: v clamped to [-limit, limit].
+    template <int B>
+    static FUSION_INLINE Q bound(Q v) { return v.template saturated_bits<B>(); }
+    static constexpr bool bounds_inputs = true;
+    /// v / 2 rounded to nearest (half up): one add and one shift.
+    static FUSION_INLINE Q half(Q v) {
+        return Q::from_raw((v.raw() >> 1) + (v.raw() & 1));
+    }
+    /// a b + c d with one rounding (int64 accumulation: smull + smlal on the M3).
+    static FUSION_INLINE Q dot2(Q a, Q b, Q c, Q d) {
+        const std::int64_t p = static_cast<std::int64_t>(a.raw()) * b.raw() +
+                               static_cast<std::int64_t>(c.raw()) * d.raw();
+        return Q::from_raw(static_cast<std::int32_t>(fixed::detail::round_shift(p, F)));
+    }
+    static FUSION_INLINE Q dot3(Q a, Q b, Q c, Q d, Q e, Q f) {
+        const std::int64_t p = static_cast<std::int64_t>(a.raw()) * b.raw() +
+                               static_cast<std::int64_t>(c.raw()) * d.raw() +
+                               static_cast<std::int64_t>(e.raw()) * f.raw();
+        return Q::from_raw(static_cast<std::int32_t>(fixed::detail::round_shift(p, F)));
+    }
+    /// A squared-norm threshold (value v, e.g. (2 deg/s)^2 in rad^2/s^2) in Norm2 units.
+    static constexpr std::uint64_t norm2_constant(double v) {
+        return static_cast<std::uint64_t>(v * static_cast<double>(std::uint64_t{1} << F) *
+                                              static_cast<double>(std::uint64_t{1} << F) + 0.5);
+    }
+    /// Largest dt accepted: keeps w dt / 2 <= 20 for the bounded gyro (headroom, classic.hpp).
+    static constexpr float dt_limit = 0.5f;
     /// Fixed point has no NaN or infinity and saturates: every value is usable.
     static FUSION_INLINE bool below(std::uint64_t, float) { return true; }
     static FUSION_INLINE bool positive(std::uint64_t n2) { return n2 != 0; }
     static FUSION_INLINE bool usable(std::uint64_t n2) { return n2 != 0; }
     static FUSION_INLINE bool nonzero(std::uint64_t n2) { return n2 != 0; }
 
-    /// k / sqrt(n2) as r * 2^(h - 62 + F) ... in the units apply() expects (see there).
-    static FUSION_INLINE fixed::Rsqrt inv_norm(std::uint64_t n2) { return fixed::inv_sqrt_u64(n2); }
-    static FUSION_INLINE fixed::Rsqrt inv_norm(std::uint64_t n2, Q k) {
+    /// 1 / |v| for apply(): the component pre-shift `pre` and the mantissa r, such that
+    /// c / |v| in Q<F> = (c 2^pre) r / 2^(61 - F). With 1/sqrt(n2) = r 2^(h - 62) (inv_sqrt_u64)
+    /// and |c| <= sqrt(n2) < 2^(32 - h), c 2^(h - 1) fits an int32; a fixed final shift then
+    /// replaces a variable 64-bit one (5 instructions per component on the M3). h = 0 (|v| of
+    /// 128 or more, outside the filters' bounded ranges) is folded to h = 1 with r / 2.
+    struct InvNorm {
+        std::uint32_t r;
+        int pre;
+    };
+    /// inv_norm with a gain 0 < k < 1 folded into the mantissa: r k / 2^F. For a step gain
+    /// beta dt ~ 1e-4 that keeps ~18 bits, far more than the ~2^11-LSB results need.
+    using InvNormScaled = InvNorm;
+    static FUSION_INLINE InvNorm inv_norm(std::uint64_t n2) {
         const fixed::Rsqrt r = fixed::inv_sqrt_u64(n2);
-        // r * k.raw < 2^31 * 2^31; keep the top 31 bits: shift s = 33 - clz (when positive).
-        const std::uint64_t p = static_cast<std::uint64_t>(r.r) *
-                                static_cast<std::uint64_t>(k.raw() > 0 ? k.raw() : 0);
-        if (p == 0) {
-            return {0, 0};
-        }
-        const int lz = fixed::detail::leading_zeros64(p);
-        const int s = lz >= 33 ? 0 : 33 - lz;
-        return {static_cast<std::uint32_t>(p >> s), r.h + s - F};
+        return r.h >= 1 ? InvNorm{r.r, r.h - 1} : InvNorm{r.r >> 1, 0};
     }
-    /// c / |v| (times k) in Q<F>: c.raw * r * 2^(F + h - 62) with |v| = sqrt(n2) / 2^F.
-    static FUSION_INLINE Q apply(Q c, fixed::Rsqrt inv) {
-        const std::int64_t p = static_cast<std::int64_t>(c.raw()) * static_cast<std::int64_t>(inv.r);
-        const int shift = 62 - F - inv.h;
-        if (shift >= 63) {
-            return Q{};
-        }
-        if (shift < 1) {
-            return Q::from_raw(p > 0 ? INT32_MAX : (p < 0 ? INT32_MIN : 0));
-        }
-        return Q::from_raw(fixed::detail::saturate32(fixed::detail::round_shift(p, shift)));
+    static FUSION_INLINE InvNorm inv_norm(std::uint64_t n2, Q k) {
+        const InvNorm n = inv_norm(n2);
+        constexpr std::int32_t below_one = (std::int32_t{1} << F) - 1; // saturate k below 1
+        const std::uint32_t kr = static_cast<std::uint32_t>(
+            k.raw() < 0 ? 0 : (k.raw() > below_one ? below_one : k.raw()));
+        return {static_cast<std::uint32_t>((std::uint64_t{n.r} * kr) >> F), n.pre};
+    }
+    static FUSION_INLINE Q apply(Q c, InvNorm inv) {
+        constexpr int shift = 61 - F;
+        const std::int32_t cp = static_cast<std::int32_t>(static_cast<std::uint32_t>(c.raw()) << inv.pre);
+        const std::int64_t p = static_cast<std::int64_t>(cp) * static_cast<std::int64_t>(inv.r);
+        return Q::from_raw(static_cast<std::int32_t>(fixed::detail::round_shift(p, shift)));
     }
     static FUSION_INLINE bool normalize3(Q& x, Q& y, Q& z) {
         const std::uint64_t n2 = sq3(x, y, z);
         if (n2 == 0) {
             return false;
         }
-        const fixed::Rsqrt inv = fixed::inv_sqrt_u64(n2);
+        const InvNorm inv = inv_norm(n2);
         x = apply(x, inv);
         y = apply(y, inv);
         z = apply(z, inv);

@@ -21,7 +21,9 @@ class Classic : public FilterBase<T> {
         bool init_from_accel;
     };
     static constexpr Coefficients coefficients(const Settings& s) {
-        return {A::from_settings(s.beta), A::from_settings(s.max_dt_s), s.init_from_accel};
+        return {A::from_settings(s.beta),
+                A::from_settings(s.max_dt_s < A::dt_limit ? s.max_dt_s : A::dt_limit),
+                s.init_from_accel};
     }
 
     constexpr Classic() : c_(coefficients(Settings{})) {}
@@ -44,9 +46,12 @@ class Classic : public FilterBase<T> {
     /// Guards at the least cost (the M4F budget is 132 instructions): dt and the accelerometer
     /// are checked first; a NaN, infinite or absurd gyro shows up as a non-usable |q|^2 at the
     /// end, where the sample is rejected before anything is stored.
+    /// Fixed-point headroom (Q7.24, |x| < 128): |g| < 64 rad/s and |a| < 32 g by bound_*(),
+    /// dt <= 0.5 s, unit q: w dt / 2 < 16, predicted q components < 1 + 3 * 16 = 49 (|p| < 98);
+    /// the normalised accelerometer, f (<= 3) and the gradient (<= 8) are far below 128.
     UpdateResult update(const Vec3<T>& gyro_rad_s, const Vec3<T>& accel_g, T dt_s) {
-        const Vec3<T>& g = gyro_rad_s;
-        const Vec3<T>& a = accel_g;
+        decltype(auto) g = this->bound_gyro(gyro_rad_s);
+        decltype(auto) a = this->bound_accel(accel_g);
         const typename A::Norm2 a2 = A::sq3(a.x, a.y, a.z);
         if (!(dt_s > T(0)) || c_.max_dt < dt_s || !A::below(a2, this->accel_limit2)) {
             ++this->rejected_;
@@ -62,7 +67,7 @@ class Classic : public FilterBase<T> {
             }
             this->initialised_ = true;
         }
-        Quaternion<T> p = madgwick_predict(this->q_, g.x, g.y, g.z, dt_s * A::constant(0.5));
+        Quaternion<T> p = madgwick_predict(this->q_, g.x, g.y, g.z, A::half(dt_s));
         UpdateResult result = UpdateResult::gyro_only;
         if (A::positive(a2)) {
             const typename A::InvNorm r = A::inv_norm(a2);

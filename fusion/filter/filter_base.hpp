@@ -65,6 +65,21 @@ class FilterBase {
     /// from overflow; fixed point saturates at 128 instead.
     static constexpr float gyro_limit2 = 1.0e4f;
     static constexpr float accel_limit2 = 1.0e4f;
+    /// Fixed point instead saturates its inputs at entry (Q7.24 headroom: every intermediate
+    /// of the filters then stays below 128; worst cases stated in classic.hpp and robust.hpp):
+    /// gyro to [-64, 64) rad/s (31 bits; the MPU-6050's largest range is 34.9 rad/s), accel to
+    /// [-32, 32) g (30 bits). One SSAT each on the M3. (Float: the input itself, by reference.)
+    static FUSION_INLINE decltype(auto) bound_gyro(const Vec3<T>& v) { return bound3<31>(v); }
+    static FUSION_INLINE decltype(auto) bound_accel(const Vec3<T>& v) { return bound3<30>(v); }
+    template <int B>
+    static FUSION_INLINE decltype(auto) bound3(const Vec3<T>& v) {
+        if constexpr (A::bounds_inputs) {
+            return Vec3<T>{A::template bound<B>(v.x), A::template bound<B>(v.y),
+                           A::template bound<B>(v.z)};
+        } else {
+            return (v);
+        }
+    }
 
     /// True when the sample may be used: finite and bounded values (squared norms g2 of the
     /// gyro, a2 of the accelerometer), 0 < dt <= max_dt.

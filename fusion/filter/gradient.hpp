@@ -20,26 +20,30 @@ namespace fusion::filter {
 
 /// Half the gradient, J^T f / 2, at unit q for a unit accelerometer direction (ax, ay, az). The
 /// filters use only its direction (normalised step), so the factor 1/2 changes nothing.
-template <class T>
+template <class T, class A = Arith<T>>
 FUSION_INLINE constexpr Quaternion<T> madgwick_gradient(const Quaternion<T>& q, T ax, T ay, T az) {
     const T q0 = q.w, q1 = q.x, q2 = q.y, q3 = q.z;
-    const T f1 = (q1 * q3 - q0 * q2) + (q1 * q3 - q0 * q2) - ax;
-    const T f2 = (q0 * q1 + q2 * q3) + (q0 * q1 + q2 * q3) - ay;
-    const T n12 = q1 * q1 + q2 * q2;
+    const T nq0 = -q0, nq1 = -q1, nq2 = -q2;
+    const T h1 = A::dot2(q1, q3, nq0, q2); // q1 q3 - q0 q2
+    const T h2 = A::dot2(q0, q1, q2, q3);
+    const T n12 = A::dot2(q1, q1, q2, q2);
+    const T f1 = h1 + h1 - ax;
+    const T f2 = h2 + h2 - ay;
     const T f3 = T(1) - (n12 + n12) - az;
     const T f3x2 = f3 + f3;
     // J^T / 2 = [ -q2 q1 0 ; q3 q0 -2q1 ; -q0 q3 -2q2 ; q1 q2 0 ] (rows: s0..s3)
-    return {q1 * f2 - q2 * f1, q3 * f1 + q0 * f2 - q1 * f3x2, q3 * f2 - q0 * f1 - q2 * f3x2,
-            q1 * f1 + q2 * f2};
+    return {A::dot2(q1, f2, nq2, f1), A::dot3(q3, f1, q0, f2, nq1, f3x2),
+            A::dot3(q3, f2, nq0, f1, nq2, f3x2), A::dot2(q1, f1, q2, f2)};
 }
 
 /// The gyro part of one step: q + q (x) (0, w dt / 2) (report eq. 42), not yet normalised.
-template <class T>
+template <class T, class A = Arith<T>>
 FUSION_INLINE constexpr Quaternion<T> madgwick_predict(const Quaternion<T>& p, T wx, T wy, T wz,
                                                        T half_dt) {
     const T hx = wx * half_dt, hy = wy * half_dt, hz = wz * half_dt;
-    return {p.w - (p.x * hx + p.y * hy + p.z * hz), p.x + (p.w * hx + p.y * hz - p.z * hy),
-            p.y + (p.w * hy - p.x * hz + p.z * hx), p.z + (p.w * hz + p.x * hy - p.y * hx)};
+    const T nhx = -hx, nhy = -hy, nhz = -hz;
+    return {p.w - A::dot3(p.x, hx, p.y, hy, p.z, hz), p.x + A::dot3(p.w, hx, p.y, hz, p.z, nhy),
+            p.y + A::dot3(p.w, hy, p.x, nhz, p.z, hx), p.z + A::dot3(p.w, hz, p.x, hy, p.y, nhx)};
 }
 
 /// The correction of one step (eq. 43): p <- p - gain dt s / |s|, the normalised gradient
@@ -50,7 +54,7 @@ FUSION_INLINE bool madgwick_correct(Quaternion<T>& p, const Quaternion<T>& s, T 
     if (!A::positive(n2)) {
         return false;
     }
-    const typename A::InvNorm r = A::inv_norm(n2, gain_dt);
+    const typename A::InvNormScaled r = A::inv_norm(n2, gain_dt);
     p = {p.w - A::apply(s.w, r), p.x - A::apply(s.x, r), p.y - A::apply(s.y, r),
          p.z - A::apply(s.z, r)};
     return true;

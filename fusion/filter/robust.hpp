@@ -33,10 +33,11 @@ class Robust : public FilterBase<T> {
         T inv_accel_tau;            ///< 1 / accel_tau_s; 0 = raw accelerometer as reference
         T startup_gain, startup_time, startup_slope; ///< slope = (gain - beta) / time
         T zeta;
-        T rest_dev2, rest_max2, rest_acc2, rest_time, inv_rest_lpf_tau, inv_rest_bias_tau;
-        T reject_lo2, reject_hi2;   ///< (1 -+ accel_reject_g)^2; hi2 = 0: off
+        typename A::Norm2 rest_dev2, rest_max2, rest_acc2;
+        T rest_time, inv_rest_lpf_tau, inv_rest_bias_tau;
+        typename A::Norm2 reject_lo2, reject_hi2; ///< (1 -+ accel_reject_g)^2
         T gyro_limit, recovery_time; ///< gyro_limit = 0: off
-        bool init_from_accel, rest_bias;
+        bool init_from_accel, rest_bias, reject;
     };
     static constexpr Coefficients coefficients(const Settings& s) {
         constexpr double deg = 3.14159265358979323846 / 180.0;
@@ -46,7 +47,7 @@ class Robust : public FilterBase<T> {
         const double rj = static_cast<double>(s.accel_reject_g);
         const bool ramp = s.startup_time_s > 0.0f;
         return {A::from_settings(s.beta),
-                A::from_settings(s.max_dt_s),
+                A::from_settings(s.max_dt_s < A::dt_limit ? s.max_dt_s : A::dt_limit),
                 s.accel_tau_s > 0.0f ? A::constant(1.0 / static_cast<double>(s.accel_tau_s)) : T(0),
                 A::from_settings(s.startup_gain),
                 A::from_settings(s.startup_time_s),
@@ -54,18 +55,19 @@ class Robust : public FilterBase<T> {
                                    static_cast<double>(s.startup_time_s))
                      : T(0),
                 A::from_settings(s.zeta),
-                A::constant(dev * dev),
-                A::constant(mx * mx),
-                A::constant(acc * acc),
+                A::norm2_constant(dev * dev),
+                A::norm2_constant(mx * mx),
+                A::norm2_constant(acc * acc),
                 A::from_settings(s.rest_time_s),
                 A::constant(1.0 / static_cast<double>(s.rest_lpf_tau_s)),
                 A::constant(1.0 / static_cast<double>(s.rest_bias_tau_s)),
-                rj > 0.0 ? A::constant((1.0 - rj) * (1.0 - rj)) : T(0),
-                rj > 0.0 ? A::constant((1.0 + rj) * (1.0 + rj)) : T(0),
+                A::norm2_constant(rj < 1.0 ? (1.0 - rj) * (1.0 - rj) : 0.0),
+                A::norm2_constant((1.0 + rj) * (1.0 + rj)),
                 A::constant(0.98 * static_cast<double>(s.gyro_range_dps) * deg),
                 A::from_settings(s.recovery_time_s),
                 s.init_from_accel,
-                s.rest_bias};
+                s.rest_bias,
+                rj > 0.0};
     }
 
     Robust() : c_(coefficients(Settings{})) {}
@@ -94,9 +96,14 @@ class Robust : public FilterBase<T> {
     void set_bias(const Vec3<T>& b) { bias_ = b; }
 
     /// One sample: gyro in rad/s, accelerometer in g, dt in s.
+    /// Fixed-point headroom (Q7.24, |x| < 128): |g| < 64 rad/s, |a| < 32 g by bound_*(),
+    /// |bias| < 16 rad/s, dt <= 0.5 s: |w| < 80, w dt / 2 < 20, predicted q < 1 + 3 * 20 = 61.
+    /// The transport angle is saturated to 0.5 rad per axis; the second-order rotation keeps
+    /// |r| close to |a| <= 55, so r - theta x r + ... < 94 and a - r < 88; gyro and accel
+    /// deviations in the rest detector stay below 128 (both terms < 64).
     UpdateResult update(const Vec3<T>& gyro_rad_s, const Vec3<T>& accel_g, T dt_s) {
-        const Vec3<T>& g = gyro_rad_s;
-        const Vec3<T>& a = accel_g;
+        decltype(auto) g = this->bound_gyro(gyro_rad_s);
+        decltype(auto) a = this->bound_accel(accel_g);
         if (!this->accept(A::sq3(g.x, g.y, g.z), A::sq3(a.x, a.y, a.z), dt_s, c_.max_dt)) {
             ++this->rejected_;
             return UpdateResult::rejected;
@@ -112,7 +119,7 @@ class Robust : public FilterBase<T> {
             detect_rest(g, a, dt_s);
         }
 
-        Quaternion<T> p = madgwick_predict(this->q_, wx, wy, wz, dt_s * A::constant(0.5));
+        Quaternion<T> p = madgwick_predict(this->q_, wx, wy, wz, A::half(dt_s));
         UpdateResult result = UpdateResult::gyro_only;
         const typename A::Norm2 r2 = A::sq3(ref_.x, ref_.y, ref_.z);
         if (A::positive(r2)) {
@@ -168,14 +175,16 @@ class Robust : public FilterBase<T> {
             ref_ = a; // no filtered reference, or its gyro transport was over range
             return;
         }
-        const Vec3<T> th{wx * dt, wy * dt, wz * dt};
+        // Fixed: rad per sample saturated to [-0.5, 0.5) (B = 24 bits of Q24): 143 rad/s at
+        // 285 Hz, never reached by a real gyro; it keeps |theta x r| <= 32.
+        const Vec3<T> th{A::template bound<24>(wx * dt), A::template bound<24>(wy * dt),
+                         A::template bound<24>(wz * dt)};
         const Vec3<T> c1 = th.cross(ref_);
         const Vec3<T> c2 = th.cross(c1);
-        const T half = A::constant(0.5);
-        ref_ = Vec3<T>{ref_.x - c1.x + half * c2.x, ref_.y - c1.y + half * c2.y,
-                       ref_.z - c1.z + half * c2.z};
-        if (c_.reject_hi2 > T(0)) {
-            const T n2 = a.squared_norm();
+        ref_ = Vec3<T>{ref_.x - c1.x + A::half(c2.x), ref_.y - c1.y + A::half(c2.y),
+                       ref_.z - c1.z + A::half(c2.z)};
+        if (c_.reject) {
+            const typename A::Norm2 n2 = A::sq3(a.x, a.y, a.z);
             flags_.accel_rejected = n2 < c_.reject_lo2 || c_.reject_hi2 < n2;
             if (flags_.accel_rejected) {
                 return;
@@ -191,9 +200,10 @@ class Robust : public FilterBase<T> {
         const T k = dt * c_.inv_rest_lpf_tau;
         gyro_mean_ += (g - gyro_mean_) * k;
         accel_mean_ += (a - accel_mean_) * k; // sensor frame: independent of the bias estimate
-        const bool still = (g - gyro_mean_).squared_norm() < c_.rest_dev2 &&
-                           (gyro_mean_ - bias_).squared_norm() < c_.rest_max2 &&
-                           (a - accel_mean_).squared_norm() < c_.rest_acc2;
+        const Vec3<T> dg = g - gyro_mean_, db = gyro_mean_ - bias_, da = a - accel_mean_;
+        const bool still = A::sq3(dg.x, dg.y, dg.z) < c_.rest_dev2 &&
+                           A::sq3(db.x, db.y, db.z) < c_.rest_max2 &&
+                           A::sq3(da.x, da.y, da.z) < c_.rest_acc2;
         if (!still) {
             rest_elapsed_ = T(0);
             flags_.at_rest = false;
@@ -204,18 +214,19 @@ class Robust : public FilterBase<T> {
             return;
         }
         flags_.at_rest = true;
-        bias_ += (gyro_mean_ - bias_) * (dt * c_.inv_rest_bias_tau);
+        bias_ = this->template bound3<29>(bias_ + (gyro_mean_ - bias_) * (dt * c_.inv_rest_bias_tau));
     }
 
     /// Madgwick 2010 eq. 47-48: w_eps = 2 q* (x) s_hat (vector part), bias += zeta w_eps dt,
     /// for the unnormalised gradient s (q* (x) s is linear in s: normalise after the product).
     FUSION_INLINE void zeta_step(const Quaternion<T>& s, T dt) {
         const Quaternion<T>& q = this->q_;
-        const typename A::InvNorm r =
+        const typename A::InvNormScaled r =
             A::inv_norm(A::sq4(s.w, s.x, s.y, s.z), A::constant(2.0) * c_.zeta * dt);
         bias_.x += A::apply(q.w * s.x - q.x * s.w - q.y * s.z + q.z * s.y, r);
         bias_.y += A::apply(q.w * s.y + q.x * s.z - q.y * s.w - q.z * s.x, r);
         bias_.z += A::apply(q.w * s.z - q.x * s.y + q.y * s.x - q.z * s.w, r);
+        bias_ = this->template bound3<29>(bias_); // fixed: |bias| < 16 rad/s (headroom)
     }
 
     Coefficients c_;

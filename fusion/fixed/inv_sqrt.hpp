@@ -71,21 +71,24 @@ struct Rsqrt {
 };
 
 /// 1/sqrt(n) for n >= 1 (n == 0 gives {0, 0}: the caller must treat zero itself).
+/// Newton in 32-bit words where the ranges allow (one umull per product on ARMv7-M):
+/// r <= 2^30 / sqrt(m) <= 2^31 (Newton for 1/sqrt approaches from below after the first step),
+/// r^2 / 2^31 <= 2^31, m r^2 in Q30 ~ 2^30, 3 - m r^2 < 2^32.
 FUSION_INLINE constexpr Rsqrt inv_sqrt_u64(std::uint64_t n) {
     if (n == 0) {
         return {0, 0};
     }
     const int e = detail::leading_zeros64(n) & ~1;
-    const std::uint64_t m = n << e;                       // [2^62, 2^64)
-    const std::uint64_t m31 = m >> 33;                    // m in Q0.31, [2^29, 2^31)
-    std::uint64_t r = detail::rsqrt_table.r[(m >> 57) - 32]; // top 7 bits: 32..127
+    const std::uint64_t m = n << e;                                    // [2^62, 2^64)
+    const std::uint32_t m31 = static_cast<std::uint32_t>(m >> 33);     // m in Q0.31
+    std::uint32_t r = detail::rsqrt_table.r[(m >> 57) - 32];           // top 7 bits: 32..127
     for (int i = 0; i < 2; ++i) {
-        const std::uint64_t r2 = (r * r) >> 30;           // Q30, <= 2^32
-        const std::uint64_t mr2 = (m31 * r2) >> 31;       // Q30, < 2^63 before the shift
-        const std::uint64_t t = (std::uint64_t{3} << 30) - mr2;
-        r = (r * t) >> 31;
+        const std::uint32_t r2 = static_cast<std::uint32_t>((std::uint64_t{r} * r) >> 31); // Q29
+        const std::uint32_t mr2 = static_cast<std::uint32_t>((std::uint64_t{m31} * r2) >> 30); // Q30
+        const std::uint32_t t = (std::uint32_t{3} << 30) - mr2;
+        r = static_cast<std::uint32_t>((std::uint64_t{r} * t) >> 31);
     }
-    return {static_cast<std::uint32_t>(r), e / 2};
+    return {r, e / 2};
 }
 
 } // namespace fusion::fixed

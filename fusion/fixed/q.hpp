@@ -2,9 +2,11 @@
 // Signed fixed-point number with F fraction bits in an int32: value = raw / 2^F (Q(31-F).F).
 // Q<24> is Q7.24 (range [-128, 128), resolution 2^-24 = 6.0e-8); Q<30> is Q1.30.
 // - Format in the type: Q<24> and Q<30> do not mix implicitly; convert with requantize<G>().
-// - Every operation saturates to [INT32_MIN, INT32_MAX] instead of wrapping.
-// - Products use an int64 intermediate and round to nearest (ties away from zero is not needed:
-//   adding 2^(F-1) before the arithmetic shift rounds half up, the usual DSP choice).
+// - Explicit saturation: sat_add / sat_sub / sat_mul / sat_neg / clamp / from_double /
+//   requantize saturate; the plain operators + - * wrap (defined behaviour, through uint32) and
+//   are for intermediates whose range the caller has bounded (see the operators' comment).
+// - Products use an int64 intermediate and round to nearest (adding 2^(F-1) before the
+//   arithmetic shift rounds half up, the usual DSP choice).
 // - No float anywhere at run time. from_double() is for constants evaluated at compile time
 //   (constexpr) and for host-side conversion; it must not be called at run time on the target.
 // Right shifts of negative values are arithmetic (GCC/Clang documented behaviour, C++20 mandates it).
@@ -70,21 +72,61 @@ class Q {
         }
     }
 
-    FUSION_INLINE constexpr Q operator-() const { return from_raw(detail::saturate32(-static_cast<std::int64_t>(raw_))); }
+    // Hot-path arithmetic: + - * round to nearest but do NOT saturate; they wrap (through
+    // uint32, so without undefined behaviour). The filters bound their inputs once at entry
+    // (clamp(), saturate()) and keep every intermediate inside the range by construction (the
+    // headroom is stated where they do it). Use sat_add / sat_sub / sat_mul where it is not.
+    FUSION_INLINE constexpr Q operator-() const {
+        return from_raw(static_cast<std::int32_t>(0u - static_cast<std::uint32_t>(raw_)));
+    }
     friend FUSION_INLINE constexpr Q operator+(Q a, Q b) {
-        return from_raw(detail::saturate32(static_cast<std::int64_t>(a.raw_) + b.raw_));
+        return from_raw(static_cast<std::int32_t>(static_cast<std::uint32_t>(a.raw_) +
+                                                  static_cast<std::uint32_t>(b.raw_)));
     }
     friend FUSION_INLINE constexpr Q operator-(Q a, Q b) {
-        return from_raw(detail::saturate32(static_cast<std::int64_t>(a.raw_) - b.raw_));
+        return from_raw(static_cast<std::int32_t>(static_cast<std::uint32_t>(a.raw_) -
+                                                  static_cast<std::uint32_t>(b.raw_)));
     }
-    /// Product rounded to nearest, saturated (int64 intermediate).
+    /// Product rounded to nearest (int64 intermediate), low 32 bits kept (wraps if out of range).
     friend FUSION_INLINE constexpr Q operator*(Q a, Q b) {
-        return from_raw(detail::saturate32(
-            detail::round_shift(static_cast<std::int64_t>(a.raw_) * b.raw_, F)));
+        const std::int64_t p = detail::round_shift(static_cast<std::int64_t>(a.raw_) * b.raw_, F);
+        return from_raw(static_cast<std::int32_t>(static_cast<std::uint32_t>(
+            static_cast<std::uint64_t>(p) & 0xFFFFFFFFu)));
     }
     FUSION_INLINE constexpr Q& operator+=(Q b) { return *this = *this + b; }
     FUSION_INLINE constexpr Q& operator-=(Q b) { return *this = *this - b; }
     FUSION_INLINE constexpr Q& operator*=(Q b) { return *this = *this * b; }
+
+    // Saturating arithmetic: the result is clamped to [INT32_MIN, INT32_MAX] raw.
+    friend constexpr Q sat_add(Q a, Q b) {
+        return from_raw(detail::saturate32(static_cast<std::int64_t>(a.raw_) + b.raw_));
+    }
+    friend constexpr Q sat_sub(Q a, Q b) {
+        return from_raw(detail::saturate32(static_cast<std::int64_t>(a.raw_) - b.raw_));
+    }
+    friend constexpr Q sat_neg(Q a) { return from_raw(detail::saturate32(-static_cast<std::int64_t>(a.raw_))); }
+    friend constexpr Q sat_mul(Q a, Q b) {
+        return from_raw(detail::saturate32(
+            detail::round_shift(static_cast<std::int64_t>(a.raw_) * b.raw_, F)));
+    }
+    /// This value limited to [-2^(B-1), 2^(B-1) - 1] raw (one SSAT instruction on ARMv7-M:
+    /// GCC recognises the pattern), e.g. Q24 saturated_bits<31>() is [-64, 64).
+    template <int B>
+    FUSION_INLINE constexpr Q saturated_bits() const {
+        static_assert(B >= 2 && B <= 31, "saturated_bits: 2..31 bits");
+        constexpr std::int32_t hi = (std::int32_t{1} << (B - 1)) - 1;
+        constexpr std::int32_t lo = -(std::int32_t{1} << (B - 1));
+#if defined(__ARM_FEATURE_SAT) && defined(__GNUC__)
+        if (!__builtin_is_constant_evaluated()) {
+            return from_raw(static_cast<std::int32_t>(__builtin_arm_ssat(raw_, B)));
+        }
+#endif
+        return from_raw(raw_ > hi ? hi : (raw_ < lo ? lo : raw_));
+    }
+    /// v limited to [-limit, limit] (limit >= 0).
+    friend FUSION_INLINE constexpr Q clamp(Q v, Q limit) {
+        return v.raw_ > limit.raw_ ? limit : (v.raw_ < -limit.raw_ ? from_raw(-limit.raw_) : v);
+    }
 
     friend constexpr bool operator<(Q a, Q b) { return a.raw_ < b.raw_; }
     friend constexpr bool operator>(Q a, Q b) { return a.raw_ > b.raw_; }

@@ -12,18 +12,29 @@ using namespace filter_test;
 using fusion::fixed::inv_sqrt_u64;
 using fusion::fixed::Q30;
 
-TEST(FixedQ, ProductsRoundToNearestAndSaturate) {
+TEST(FixedQ, ProductsRoundToNearest) {
     EXPECT_EQ((Q24(3) * Q24::from_double(0.5)).raw(), Q24::from_double(1.5).raw());
     // 1 LSB * 0.5 = half an LSB: rounds up (half up); -1 LSB * 0.5 rounds to 0.
     EXPECT_EQ((Q24::from_raw(1) * Q24::from_double(0.5)).raw(), 1);
     EXPECT_EQ((Q24::from_raw(-1) * Q24::from_double(0.5)).raw(), 0);
-    EXPECT_EQ((Q24(100) * Q24(100)).raw(), INT32_MAX);
-    EXPECT_EQ((Q24(-100) * Q24(100)).raw(), INT32_MIN);
-    EXPECT_EQ((Q24(100) + Q24(100)).raw(), INT32_MAX);
-    EXPECT_EQ((-Q24::from_raw(INT32_MIN)).raw(), INT32_MAX);
-    EXPECT_EQ(Q24::from_double(1e9).raw(), INT32_MAX);
     EXPECT_EQ(Q24(1).requantize<30>().raw(), 1 << 30);
     EXPECT_EQ(Q30::from_double(0.75).requantize<24>().raw(), 3 << 22);
+}
+
+TEST(FixedQ, ExplicitSaturationClampsWhereThePlainOperatorsWrap) {
+    EXPECT_EQ(sat_mul(Q24(100), Q24(100)).raw(), INT32_MAX);
+    EXPECT_EQ(sat_mul(Q24(-100), Q24(100)).raw(), INT32_MIN);
+    EXPECT_EQ(sat_add(Q24(100), Q24(100)).raw(), INT32_MAX);
+    EXPECT_EQ(sat_sub(Q24(-100), Q24(100)).raw(), INT32_MIN);
+    EXPECT_EQ(sat_neg(Q24::from_raw(INT32_MIN)).raw(), INT32_MAX);
+    EXPECT_EQ(Q24::from_double(1e9).raw(), INT32_MAX);
+    // The plain operators wrap (defined: through uint32): 100 + 100 = 200 - 256 = -56.
+    EXPECT_EQ((Q24(100) + Q24(100)).raw(), Q24(-56).raw());
+    EXPECT_EQ(Q24(100).saturated_bits<31>().raw(), (1 << 30) - 1); // [-64, 64)
+    EXPECT_EQ(Q24(-100).saturated_bits<31>().raw(), -(1 << 30));
+    EXPECT_EQ(Q24(5).saturated_bits<31>().raw(), Q24(5).raw());
+    EXPECT_EQ(clamp(Q24(7), Q24(3)).raw(), Q24(3).raw());
+    EXPECT_EQ(clamp(Q24(-7), Q24(3)).raw(), Q24(-3).raw());
 }
 
 TEST(FixedInvSqrt, RelativeErrorBelowTwoTimesTenToTheMinusEightOverTheWholeRange) {
