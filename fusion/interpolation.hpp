@@ -49,8 +49,12 @@ Quaternion<T> nlerp(const Quaternion<T>& a, const Quaternion<T>& b, T t,
 /// weights sin(t Omega) / sin(Omega) = t (1 + (1 - t^2) Omega^2 / 6 + ...) depend on Omega only at
 /// second order, so the interpolated orientation stays within rounding (measured: float results
 /// within 1.7e-7 rad of a double reference for inputs 1e-4 to 0.1 rad apart; the tests check
-/// near-identical inputs down to 1e-17 rad). Below Omega = small_angle<T>() (including
-/// a . b rounding to 1) the weights are exactly 1 - t and t.
+/// near-identical inputs down to 1e-17 rad). When a . b >= 1 - epsilon (Omega below ~5e-4 rad in
+/// float, ~2e-8 in double) the weights are exactly 1 - t and t, whose error is below rounding.
+/// a . b < 0 happens only with Path::long_way or as_given; near Omega = pi acos is useless (the
+/// weights are ~1/sin(Omega)), so there Omega = pi - 2 asin(|a + b| / 2) from the chord. Exactly
+/// antipodal inputs (the same orientation the long way: a full turn) have no unique great circle;
+/// one through a * (0, 1, 0, 0) is used and the t = 1 end is -a to rounding. Never NaN.
 template <class T>
 Quaternion<T> slerp(const Quaternion<T>& a, const Quaternion<T>& b, T t, Path path = Path::shortest) {
     // b is used as sign * b; the sign goes into its weight at the end (no flipped copy).
@@ -58,10 +62,23 @@ Quaternion<T> slerp(const Quaternion<T>& a, const Quaternion<T>& b, T t, Path pa
     const bool flip = (path == Path::shortest && raw < T(0)) || (path == Path::long_way && raw > T(0));
     const T sign = flip ? T(-1) : T(1);
     const T d = raw * sign;
-    const T omega = detail::acos_clamped(d);
     T ka = T(1) - t;
     T kb = t;
-    if (omega >= detail::small_angle<T>()) {
+    T omega = T(0);
+    if (d >= T(0)) {
+        if (d < T(1) - detail::epsilon<T>()) {
+            omega = detail::acos(d); // d in [0, 1): no clamp needed
+        }
+    } else {
+        const T half_chord = (a + b * sign).norm() / T(2); // sin((pi - Omega) / 2)
+        if (!(half_chord > detail::epsilon<T>())) {
+            const Quaternion<T> p = a * Quaternion<T>{T(0), T(1), T(0), T(0)}; // unit, a . p = 0
+            const T angle = pi_v<T> * t;
+            return a * detail::cos(angle) + p * detail::sin(angle);
+        }
+        omega = pi_v<T> - T(2) * detail::asin_clamped(half_chord);
+    }
+    if (omega > T(0)) {
         const T s = detail::sin(omega);
         ka = detail::sin(ka * omega) / s;
         kb = detail::sin(kb * omega) / s;

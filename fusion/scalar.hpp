@@ -6,6 +6,7 @@
 // Float templates never promote to double: every literal goes through T(...).
 
 #include <cmath>
+#include <limits>
 
 namespace fusion {
 
@@ -60,6 +61,12 @@ T atan2(T y, T x) {
     return atan2(y, x);
 }
 
+template <class T>
+T acos(T v) {
+    using std::acos;
+    return acos(v);
+}
+
 /// acos with its argument clamped to [-1, 1], so rounding never yields NaN.
 template <class T>
 T acos_clamped(T v) {
@@ -90,6 +97,12 @@ template <class T>
 T floor(T v) {
     using std::floor;
     return floor(v);
+}
+
+/// Machine epsilon of T (1 ulp at 1.0).
+template <class T>
+constexpr T epsilon() {
+    return std::numeric_limits<T>::epsilon();
 }
 
 /// Square-root of the machine epsilon of T: the usual threshold below which a series expansion

@@ -70,6 +70,27 @@ TEST(Slerp, TakesTheLongWayWhenAsked) {
     EXPECT_LT(maths_test::orientation_diff(fusion::slerp(a, -b, 0.5), short_mid), 1e-15);
 }
 
+TEST(Slerp, MakesAFullTurnTheLongWayBetweenEqualOrientations) {
+    Rng rng;
+    for (int n = 0; n < kCases; ++n) {
+        const Quaterniond a = rng.rotation();
+        for (int i = 0; i <= 10; ++i) {
+            const double t = i / 10.0;
+            const Quaterniond q = fusion::slerp(a, a, t, Path::long_way);
+            ASSERT_NEAR(q.norm(), 1.0, 1e-15);
+            // Rotation angle from a grows linearly to a full turn (2 pi t, folded into [0, pi]).
+            ASSERT_NEAR(fusion::angular_distance(a, q), t <= 0.5 ? 2 * kPi * t : 2 * kPi * (1 - t), 1e-12);
+        }
+        ASSERT_LT((fusion::slerp(a, a, 1.0, Path::long_way) + a).norm(), 1e-15);
+        ASSERT_LT((fusion::slerp(a, a, 0.5) - a).norm(), 1e-15);
+        // Nearly equal orientations the long way: Omega near pi, taken from the chord.
+        const Quaterniond b = a * fusion::from_axis_angle(rng.unit_vector(), 1e-6);
+        const Quaterniond mid = fusion::slerp(a, b, 0.5, Path::long_way);
+        ASSERT_NEAR(mid.norm(), 1.0, 1e-9);
+        ASSERT_NEAR(fusion::angular_distance(a, mid), kPi - 0.5e-6, 1e-9);
+    }
+}
+
 TEST(Slerp, IsStableForNearlyIdenticalInputs) {
     Rng rng;
     for (int n = 0; n < kCases; ++n) {
