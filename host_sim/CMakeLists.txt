@@ -17,3 +17,5 @@ endif()
 file(GLOB imu_sim_cmd_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)
 add_executable(imu-sim main.cpp ${imu_sim_cmd_sources})
 target_link_libraries(imu-sim PRIVATE imu_sim_lib project_warnings)
+# imu-sim qemu finds the replay images of the QEMU presets under this tree's build/.
+target_compile_definitions(imu-sim PRIVATE IMU_SIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

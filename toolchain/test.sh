@@ -6,9 +6,10 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bash toolchain/setup.sh
 
-presets=(host host-sanitize host-release
-         stm32f411-blackpill stm32f103-bluepill
-         qemu-netduinoplus2 qemu-stm32vldiscovery qemu-stm32vldiscovery-armv6m)
+# Firmware first: the host tests compare the host replay with the QEMU replay images.
+presets=(stm32f411-blackpill stm32f103-bluepill
+         qemu-netduinoplus2 qemu-stm32vldiscovery qemu-stm32vldiscovery-armv6m
+         host host-sanitize host-release)
 if [ $# -gt 0 ]; then
     presets=("$@")
 fi

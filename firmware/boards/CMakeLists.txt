@@ -66,6 +66,13 @@ if(board_qemu_machine)
     add_qemu_test(qemu.hardfault_reported IMAGE fault-probe MACHINE ${board_qemu_machine}
         EXPECT_EXIT 3 EXPECT_REGEX "\\*\\*\\* HardFault" "pc=0x[0-9A-F]+")
 
+    # The whole stack over a register trace served by semihosting (imu-sim qemu, and the
+    # bit-identity test against the host replay in tests/host_sim).
+    add_firmware_image(replay-fw LINKER_SCRIPT ${board_linker_script} ${no_soft_float}
+        SOURCES ${app_dir}/replay_main.cpp
+        LIBS board_support firmware_app)
+    target_compile_definitions(replay-fw PRIVATE ${filter_definitions})
+
     # Instruction counts of the filter updates (QEMU -icount), checked against their budgets.
     # A measurement image: the soft-float reference is allowed here, not in the product images.
     add_firmware_image(bench-fw LINKER_SCRIPT ${board_linker_script}

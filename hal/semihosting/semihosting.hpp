@@ -14,6 +14,7 @@ enum class Op : std::uint32_t {
     Write = 0x05,
     Read = 0x06,
     Flen = 0x0C,
+    GetCmdline = 0x15,
     ExitExtended = 0x20,
 };
 
@@ -70,6 +71,17 @@ inline std::int32_t write(std::int32_t handle, const void* data, std::size_t n) 
 inline std::int32_t file_length(std::int32_t handle) {
     const std::uint32_t block[1] = {static_cast<std::uint32_t>(handle)};
     return call(Op::Flen, block);
+}
+
+/// The command line QEMU passes (`-semihosting-config ...,arg=A,arg=B` gives "A B"), NUL-ended
+/// in `buffer`. Returns its length, or -1 when the host gives none.
+inline std::int32_t command_line(char* buffer, std::size_t size) {
+    std::uint32_t block[2] = {static_cast<std::uint32_t>(reinterpret_cast<std::uintptr_t>(buffer)),
+                              static_cast<std::uint32_t>(size)};
+    if (call(Op::GetCmdline, block) != 0) {
+        return -1;
+    }
+    return static_cast<std::int32_t>(block[1]);
 }
 
 } // namespace hal::semihosting

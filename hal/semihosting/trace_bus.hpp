@@ -38,6 +38,11 @@ class TraceBus {
     }
     I2cStatus recover() { return replay(TraceOp::Recover, 0, nullptr, 0, nullptr, 0); }
 
+    /// Reads up to the first record, so config() holds the trace's `@config:` line. False
+    /// when the trace has no record or cannot be read.
+    bool read_header() { return peek(); }
+    [[nodiscard]] const TraceConfig& config() const { return config_; }
+
     /// True once every record has been replayed (end of file reached with no mismatch).
     [[nodiscard]] bool at_end() { return !failed_ && !peek(); }
     [[nodiscard]] bool failed() const { return failed_; }
@@ -98,9 +103,24 @@ class TraceBus {
     bool peek() {
         while (!have_record_ && !failed_) {
             std::size_t n = 0;
-            if (!next_line(n)) {
+            bool truncated = false;
+            if (!next_line(n, truncated)) {
                 return false;
             }
+            if (truncated) {
+                // Long metadata and comments (sources, licences) are fine; a long record is not.
+                std::size_t first = 0;
+                while (first < n && (line_buffer_[first] == ' ' || line_buffer_[first] == '\t')) {
+                    ++first;
+                }
+                if (first < n && (line_buffer_[first] == '#' || line_buffer_[first] == '@') &&
+                    !parse_trace_config(line_buffer_, n, config_)) {
+                    continue;
+                }
+                (void)fail("a record line of at most 160 characters", I2cError::BusBusy);
+                return false;
+            }
+            (void)parse_trace_config(line_buffer_, n, config_);
             const TraceLineResult result = parse_trace_line(line_buffer_, n, record_);
             if (result.kind == TraceLineKind::Record) {
                 have_record_ = true;
@@ -111,9 +131,11 @@ class TraceBus {
         return have_record_;
     }
 
-    /// Next line into line_buffer_ (without the newline); false at the end of the file.
-    bool next_line(std::size_t& n) {
+    /// Next line into line_buffer_ (without the newline; only its first kLineMax characters
+    /// when `truncated`); false at the end of the file.
+    bool next_line(std::size_t& n, bool& truncated) {
         n = 0;
+        truncated = false;
         bool any = false;
         for (;;) {
             if (chunk_pos_ == chunk_len_) {
@@ -139,9 +161,7 @@ class TraceBus {
             if (n < kLineMax) {
                 line_buffer_[n++] = c;
             } else {
-                ++line_;
-                (void)fail("a line of at most 160 characters", I2cError::BusBusy);
-                return false;
+                truncated = true;
             }
         }
         if (any) {
@@ -151,13 +171,14 @@ class TraceBus {
     }
 
     std::int32_t handle_ = -1;
-    std::uint8_t chunk_[256] = {};
+    std::uint8_t chunk_[1024] = {};
     std::size_t chunk_len_ = 0;
     std::size_t chunk_pos_ = 0;
     bool eof_ = false;
     char line_buffer_[kLineMax] = {};
     std::uint32_t line_ = 0;
     TraceLineRecord record_{};
+    TraceConfig config_{};
     bool have_record_ = false;
     bool failed_ = false;
     std::uint32_t error_line_ = 0;

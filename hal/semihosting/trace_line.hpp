@@ -92,6 +92,52 @@ constexpr bool parse_hex_bytes(Field f, std::uint8_t* out, std::size_t cap, std:
 }
 } // namespace detail
 
+/// The recorded sensor configuration of a trace (its `@config:` metadata line), e.g.
+/// `@config: gyro_fs_dps=500 accel_fs_g=4 sample_rate_hz=200 ...`; zero where not given.
+struct TraceConfig {
+    std::uint32_t gyro_fs_dps = 0;
+    std::uint32_t accel_fs_g = 0;
+    std::uint32_t sample_rate_hz = 0;
+};
+
+/// Reads `key=<digits>` from a `@config:` line into out; false when absent or not a number.
+constexpr bool config_value(const char* line, std::size_t n, const char* key,
+                            std::uint32_t& out) {
+    std::size_t k = 0;
+    while (key[k] != '\0') {
+        ++k;
+    }
+    for (std::size_t i = 0; i + k < n; ++i) {
+        const bool word_start = i == 0 || detail::is_space(line[i - 1]);
+        if (!word_start || !detail::same(line + i, k, key) || line[i + k] != '=') {
+            continue;
+        }
+        std::uint32_t v = 0;
+        std::size_t j = i + k + 1;
+        const std::size_t first = j;
+        for (; j < n && line[j] >= '0' && line[j] <= '9' && j - first < 9; ++j) {
+            v = v * 10U + static_cast<std::uint32_t>(line[j] - '0');
+        }
+        if (j == first) {
+            return false;
+        }
+        out = v;
+        return true;
+    }
+    return false;
+}
+
+/// Fills `out` from a line when it is the `@config:` metadata line; false otherwise.
+constexpr bool parse_trace_config(const char* line, std::size_t n, TraceConfig& out) {
+    if (n < 8 || !detail::same(line, 8, "@config:")) {
+        return false;
+    }
+    (void)config_value(line, n, "gyro_fs_dps", out.gyro_fs_dps);
+    (void)config_value(line, n, "accel_fs_g", out.accel_fs_g);
+    (void)config_value(line, n, "sample_rate_hz", out.sample_rate_hz);
+    return true;
+}
+
 /// Parses one line (without its newline). Never reads past `n`.
 constexpr TraceLineResult parse_trace_line(const char* line, std::size_t n,
                                            TraceLineRecord& out) {

@@ -1,0 +1,351 @@
+#pragma once
+// The application loop every target runs: the boards' mains, the QEMU replay image and the
+// host replay (imu-sim replay) instantiate this one template over their bus, clock, UART and
+// filter bank. Per sample: read (one 14-byte burst, the driver's guarantees apply), filter update
+// with the measured dt, encode, send. Bring-up retries with back-off and reports on the UART;
+// missed samples are detected from the sample times and counted; commands arrive on UART RX.
+#include <cstddef>
+#include <cstdint>
+
+#include "drivers/mpu6050/calibration.hpp"
+#include "drivers/mpu6050/mpu6050.hpp"
+#include "firmware/app/command_parser.hpp"
+#include "firmware/app/filter_bank.hpp"
+#include "firmware/protocol/format.hpp"
+#include "firmware/protocol/output.hpp"
+#include "firmware/protocol/rate.hpp"
+#include "hal/uart.hpp"
+
+namespace app {
+
+struct AppSettings {
+    mpu6050::Config sensor{};
+    protocol::OutputMode mode = protocol::OutputMode::Binary;
+    std::uint32_t divider = 1;          ///< send every N-th sample
+    std::uint32_t baud = 115200;        ///< the divider is raised until the output fits
+    protocol::TextOptions text{};
+    std::uint8_t bring_up_attempts = 4; ///< driver.init() calls, back-off 100 ms doubling
+    bool announce = true;               ///< status lines (sensor found, errors) on the UART
+};
+
+struct AppCounters {
+    std::uint32_t samples = 0;       ///< samples read and given to the filter
+    std::uint32_t read_errors = 0;   ///< reads that yielded no sample (the driver says why)
+    std::uint32_t missed = 0;        ///< samples lost between reads, from the sample times
+    std::uint32_t outputs = 0;       ///< output frames or lines written
+    std::uint32_t commands = 0;      ///< command lines executed
+    std::uint32_t command_errors = 0;
+};
+
+/// The expected sample period from the configuration, integer microseconds (RM §4.2:
+/// rate = gyro output rate / (1 + SMPLRT_DIV)).
+constexpr std::uint32_t sample_period_us(const mpu6050::Config& c) {
+    const std::uint8_t dlpf = mpu6050::effective_dlpf(c);
+    return (1U + mpu6050::smplrt_div_for(c.sample_rate_hz, dlpf)) *
+           (1'000'000U / mpu6050::gyro_output_rate_hz(dlpf));
+}
+
+/// Samples lost between two reads `dt_us` apart: none up to 1.5 periods, then the rounded
+/// number of periods minus the one that arrived.
+constexpr std::uint32_t missed_between(std::uint32_t dt_us, std::uint32_t period_us) {
+    if (period_us == 0U || dt_us <= period_us + period_us / 2U) {
+        return 0;
+    }
+    return (dt_us + period_us / 2U) / period_us - 1U;
+}
+
+template <class Bus, class Clock, class Uart, class Filters> class Application {
+    static_assert(hal::is_byte_sink_v<Uart>, "Uart must be a byte sink (hal/uart.hpp)");
+
+  public:
+    Application(Bus& bus, Clock& clock, Uart& uart, const AppSettings& settings)
+        : clock_{clock}, uart_{uart}, settings_{settings}, sensor_{bus, clock, settings.sensor},
+          period_us_{sample_period_us(settings.sensor)} {
+        divider_ = choose_divider(settings.divider);
+    }
+
+    /// Brings the sensor up: up to bring_up_attempts tries of the driver's whole bring-up
+    /// (which itself retries), waiting 100, 200, 400 ms ... between them.
+    mpu6050::Status bring_up() {
+        mpu6050::Status status = mpu6050::fail(mpu6050::ErrorCode::NotReady);
+        std::uint32_t backoff_ms = 100;
+        for (std::uint8_t attempt = 0; attempt < settings_.bring_up_attempts; ++attempt) {
+            status = sensor_.init();
+            if (status.ok()) {
+                report_sensor();
+                have_last_ = false;
+                return status;
+            }
+            report_error("sensor bring-up failed: ", status.error());
+            if (sensor_.health().fatal) {
+                break;
+            }
+            clock_.delay_us(backoff_ms * 1000U);
+            backoff_ms *= 2U;
+        }
+        return status;
+    }
+
+    /// One sample: read, update, and every divider-th sample encode and send. A failed read
+    /// gives no sample and no output; the next output carries kSensorError.
+    mpu6050::Status step() {
+        const auto read = sensor_.read();
+        if (!read.ok()) {
+            ++counters_.read_errors;
+            pending_flags_ = static_cast<std::uint8_t>(pending_flags_ |
+                                                       protocol::status::kSensorError);
+            return mpu6050::Status{hal::Err<mpu6050::Error>{read.error()}};
+        }
+        const mpu6050::Sample& s = read.value();
+        std::uint32_t dt_us = period_us_; // the first sample after bring-up: nominal period
+        if (have_last_) {
+            const std::uint64_t dt = s.t_us - last_t_us_;
+            dt_us = dt > 0xFFFFFFFFULL ? 0xFFFFFFFFU : static_cast<std::uint32_t>(dt);
+            const std::uint32_t missed = missed_between(dt_us, period_us_);
+            if (missed != 0U) {
+                counters_.missed += missed;
+                pending_flags_ = static_cast<std::uint8_t>(pending_flags_ |
+                                                           protocol::status::kSamplesMissed);
+            }
+        }
+        have_last_ = true;
+        last_t_us_ = s.t_us;
+        (void)filters_.update(s.raw, ranges(), dt_us);
+        ++counters_.samples;
+        if (++since_output_ >= divider_) {
+            since_output_ = 0;
+            send(s.t_us);
+        }
+        return {};
+    }
+
+    /// Feeds received bytes to the command parser and executes finished lines.
+    template <class Source> void poll_commands(Source& rx) {
+        static_assert(hal::is_byte_source_v<Source>, "rx must be a byte source (hal/uart.hpp)");
+        std::uint8_t byte = 0;
+        for (int i = 0; i < 64 && rx.read(byte); ++i) { // bounded per call
+            const ParseEvent e = parser_.feed(byte);
+            if (e.kind == ParseEvent::Kind::Command) {
+                execute(e.command);
+            } else if (e.kind == ParseEvent::Kind::Error) {
+                ++counters_.command_errors;
+                message("error: ", to_string(e.error));
+            }
+        }
+    }
+
+    /// Runs a parsed command (also the entry point for tests).
+    void execute(const Command& c) {
+        ++counters_.commands;
+        switch (c.kind) {
+        case CommandKind::Help:
+            for (const char* line : kCommandHelp) {
+                message(line, "");
+            }
+            break;
+        case CommandKind::Status: report_status(); break;
+        case CommandKind::Reset:
+            filters_.reset();
+            have_last_ = false;
+            message("ok: filter reset", "");
+            break;
+        case CommandKind::Calibrate: calibrate(c.count); break;
+        case CommandKind::SetMode:
+            settings_.mode = c.mode;
+            divider_ = choose_divider(requested_divider_);
+            message("ok: mode ", c.mode == protocol::OutputMode::Binary ? "binary" : "text");
+            break;
+        case CommandKind::SetDivider:
+            divider_ = choose_divider(c.count);
+            message("ok: divider set", "");
+            break;
+        case CommandKind::SetRateHz:
+            divider_ = choose_divider(protocol::divider_for_rate(
+                period_us_, static_cast<std::uint64_t>(c.number.to_milli())));
+            message("ok: rate set", "");
+            break;
+        case CommandKind::SetFilter:
+            if (filters_.select(c.filter)) {
+                have_last_ = false;
+                message("ok: filter ", to_string(c.filter));
+            } else {
+                ++counters_.command_errors;
+                message("error: filter not in this build: ", to_string(c.filter));
+            }
+            break;
+        case CommandKind::SetBeta:
+            if (set_beta(c.number)) {
+                message("ok: beta set", "");
+            } else {
+                ++counters_.command_errors;
+                message("error: ", "beta rejected (out of range, or fixed-point build)");
+            }
+            break;
+        case CommandKind::SetEuler:
+            if constexpr (Filters::kFloat) {
+                euler_enabled_ = c.euler_enabled;
+                euler_sequence_ = c.euler_sequence;
+                euler_convention_ = c.euler_convention;
+                divider_ = choose_divider(requested_divider_);
+                message(c.euler_enabled ? "ok: euler columns on" : "ok: euler columns off", "");
+            } else {
+                ++counters_.command_errors;
+                message("error: ", "euler columns need float maths (not in fixed-point builds)");
+            }
+            break;
+        }
+    }
+
+    [[nodiscard]] const AppCounters& counters() const { return counters_; }
+    [[nodiscard]] const mpu6050::Health& health() const { return sensor_.health(); }
+    [[nodiscard]] Filters& filters() { return filters_; }
+    [[nodiscard]] std::uint32_t divider() const { return divider_; }
+    [[nodiscard]] std::uint32_t period_us() const { return period_us_; }
+
+  private:
+    SensorRanges ranges() const {
+        return SensorRanges{settings_.sensor.gyro_range, settings_.sensor.accel_range};
+    }
+
+    std::uint32_t choose_divider(std::uint32_t requested) {
+        requested_divider_ = requested == 0U ? 1U : requested;
+        return protocol::choose_divider(
+            requested_divider_, period_us_, settings_.baud,
+            protocol::bytes_per_sample(settings_.mode, settings_.text, euler_enabled_));
+    }
+
+    bool set_beta(const Decimal& beta) {
+        if constexpr (Filters::kFloat) {
+            return filters_.set_beta(beta.to_float());
+        } else {
+            (void)beta; // the fixed-point settings are compile-time constants
+            return false;
+        }
+    }
+
+    /// Gyro bias calibration at rest into the sensor's offset registers (float builds: the
+    /// driver's calibration averages in float). Refuses with the reason when moving.
+    void calibrate(std::uint32_t samples) {
+        if constexpr (Filters::kFloat) {
+            mpu6050::CalibrationOptions options;
+            if (samples != 0U) {
+                options.samples = static_cast<std::uint16_t>(samples > 5000U ? 5000U : samples);
+            }
+            message("calibrating: keep the sensor still", "");
+            const auto r = mpu6050::calibrate_gyro_bias(sensor_, options);
+            if (r.ok()) {
+                filters_.reset();
+                have_last_ = false;
+                message("ok: gyro offsets written", "");
+            } else {
+                ++counters_.command_errors;
+                report_error("error: calibration refused: ", r.error());
+            }
+        } else {
+            (void)samples;
+            ++counters_.command_errors;
+            message("error: ", "calibration needs float maths (not in fixed-point builds)");
+        }
+    }
+
+    void send(std::uint64_t t_us) {
+        const protocol::Sample sample = filters_.output(
+            sequence_++, static_cast<std::uint32_t>(t_us), pending_flags_);
+        pending_flags_ = 0;
+        std::uint8_t bytes[protocol::kMaxOutputBytes] = {};
+        protocol::EulerDeg euler{};
+        const protocol::EulerDeg* euler_ptr = nullptr;
+        if constexpr (Filters::kFloat) {
+            if (euler_enabled_ && settings_.mode == protocol::OutputMode::Text) {
+                euler = filters_.euler_deg(euler_sequence_, euler_convention_);
+                euler_ptr = &euler;
+            }
+        }
+        const std::size_t n =
+            protocol::encode_output(settings_.mode, sample, settings_.text, euler_ptr, bytes);
+        uart_.write(bytes, n);
+        ++counters_.outputs;
+    }
+
+    void message(const char* a, const char* b) {
+        if (!settings_.announce) {
+            return;
+        }
+        char text[96] = {};
+        std::size_t n = 0;
+        for (const char* p : {a, b}) {
+            for (; *p != '\0' && n < sizeof text; ++p) {
+                text[n++] = *p;
+            }
+        }
+        std::uint8_t bytes[protocol::kMaxOutputBytes] = {};
+        uart_.write(bytes, protocol::encode_message(settings_.mode, text, n, bytes));
+    }
+
+    void report_sensor() {
+        const auto& d = sensor_.device();
+        char hex[4] = {};
+        (void)protocol::format_hex(hex, d.who_am_i, 2);
+        char text[48] = "sensor ready, WHO_AM_I ";
+        std::size_t n = 23;
+        for (char c : hex) {
+            text[n++] = c;
+        }
+        text[n] = '\0';
+        message(text, "");
+    }
+
+    void report_error(const char* what, const mpu6050::Error& e) {
+        message(what, mpu6050::to_string(e.code));
+    }
+
+    void report_status() {
+        char text[96] = {};
+        std::size_t n = 0;
+        const auto put = [&](const char* s) {
+            for (; *s != '\0' && n + 1 < sizeof text; ++s) {
+                text[n++] = *s;
+            }
+        };
+        const auto num = [&](std::uint64_t v) {
+            char digits[protocol::kMaxDecDigits] = {};
+            const std::size_t k = protocol::format_u64(digits, v);
+            for (std::size_t i = 0; i < k && n + 1 < sizeof text; ++i) {
+                text[n++] = digits[i];
+            }
+        };
+        put("status: filter ");
+        put(to_string(filters_.selected()));
+        put(" samples ");
+        num(counters_.samples);
+        put(" errors ");
+        num(counters_.read_errors);
+        put(" missed ");
+        num(counters_.missed);
+        put(" div ");
+        num(divider_);
+        text[n] = '\0';
+        message(text, "");
+    }
+
+    Clock& clock_;
+    Uart& uart_;
+    AppSettings settings_;
+    mpu6050::Mpu6050<Bus, Clock> sensor_;
+    Filters filters_{};
+    CommandParser parser_{};
+    AppCounters counters_{};
+    std::uint32_t period_us_;
+    std::uint32_t divider_ = 1;
+    std::uint32_t requested_divider_ = 1;
+    std::uint32_t since_output_ = 0;
+    std::uint32_t sequence_ = 0;
+    std::uint64_t last_t_us_ = 0;
+    bool have_last_ = false;
+    std::uint8_t pending_flags_ = 0;
+    bool euler_enabled_ = false;
+    fusion::EulerSequence euler_sequence_ = fusion::EulerSequence::ZYX;
+    fusion::EulerConvention euler_convention_ = fusion::EulerConvention::intrinsic;
+};
+
+} // namespace app

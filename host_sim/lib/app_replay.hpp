@@ -1,0 +1,36 @@
+#pragma once
+// The host form of the firmware's replay: the application loop of firmware/app/application.hpp,
+// the same template the emulated replay image runs, over the strict replay bus of hal/host with
+// the trace's own times as the clock. The UART bytes it produces are what the emulated image
+// sends for the same trace and filter, byte for byte (the ctest `e2e.qemu_matches_host_*`).
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "firmware/app/application.hpp"
+#include "hal/host/trace_record.hpp"
+#include "host_sim/lib/filter_replay.hpp"
+
+namespace imu_sim {
+
+struct AppReplayOptions {
+    std::string filter = "robust";  ///< classic, robust, classic-fixed, robust-fixed
+    std::optional<float> beta;      ///< float filters only
+    protocol::OutputMode mode = protocol::OutputMode::Binary;
+};
+
+struct AppReplayResult {
+    std::string uart;               ///< every byte the application wrote
+    std::vector<EstimateRow> rows;  ///< the estimates decoded from those bytes
+    app::AppCounters counters{};
+    mpu6050::Health health{};
+    std::size_t records = 0;        ///< trace records replayed
+    std::string error;              ///< non-empty: the replay failed (mismatch, bad trace, ...)
+};
+
+/// Replays `trace` through the application. `name` prefixes messages (the trace's path).
+AppReplayResult replay_through_app(const hal::host::Trace& trace, const std::string& name,
+                                   const AppReplayOptions& options);
+
+} // namespace imu_sim

@@ -1,0 +1,18 @@
+# The emulated MCU against the host (issue: bit-identity): the float image on netduinoplus2 and
+# the fixed-point image on stm32vldiscovery replay a real recording, and their UART output must
+# equal `imu-sim replay` of the same input byte for byte. The images come from the QEMU presets'
+# build trees next to this one (toolchain/test.sh builds those first).
+set(e2e_input ${TEST_DATA_DIR}/e2e/broad_02_first70s.csv.gz)
+foreach(pair "netduinoplus2;robust" "netduinoplus2;classic" "stm32vldiscovery;robust-fixed"
+        "stm32vldiscovery;classic-fixed")
+    list(GET pair 0 board)
+    list(GET pair 1 filter)
+    set(name e2e.qemu_${board}_${filter}_matches_host)
+    add_test(NAME ${name}
+             COMMAND ${CMAKE_COMMAND} -DIMU_SIM=$<TARGET_FILE:imu-sim> -DBOARD=${board}
+                     -DFILTER=${filter} -DINPUT=${e2e_input}
+                     -DELF=${PROJECT_SOURCE_DIR}/build/qemu-${board}/firmware/boards/replay-fw.elf
+                     -DWORKDIR=${CMAKE_CURRENT_BINARY_DIR}/${name}
+                     -P ${PROJECT_SOURCE_DIR}/toolchain/check_qemu_matches_host.cmake)
+    set_tests_properties(${name} PROPERTIES LABELS "e2e;qemu" SKIP_RETURN_CODE 77 TIMEOUT 300)
+endforeach()
