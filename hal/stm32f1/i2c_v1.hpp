@@ -35,6 +35,14 @@ inline constexpr std::uint32_t SR2_BUSY = 1u << 1;
 inline constexpr std::uint32_t CCR_FS = 1u << 15;
 } // namespace reg
 
+/// Register access of the real peripheral: volatile 32-bit MMIO, critical sections by PRIMASK.
+/// (Host tests pass a recording fake instead.)
+struct MmioAccess {
+    static std::uint32_t read(std::uintptr_t address) { return mmio::reg32(address); }
+    static void write(std::uintptr_t address, std::uint32_t value) { mmio::reg32(address) = value; }
+    using Lock = cortex_m::CriticalSection;
+};
+
 struct MasterConfig {
     std::uint32_t pclk1_hz;
     std::uint32_t bus_hz = 400'000;   ///< 100'000 or 400'000
@@ -42,7 +50,7 @@ struct MasterConfig {
     std::uint32_t event_timeout_us = 0; ///< 0: 20 byte times (clock stretching included)
 };
 
-template <class Pins, class Clock> class Master {
+template <class Pins, class Clock, class Access = MmioAccess> class Master {
     static_assert(is_clock_v<Clock>, "Clock must satisfy hal::is_clock");
 
   public:
@@ -101,7 +109,7 @@ template <class Pins, class Clock> class Master {
     /// ES096 §2.13.7 / NXP UM10204 §3.1.16 bus clear: up to 9 SCL pulses until SDA is released,
     /// then a STOP, then a peripheral software reset and re-initialisation.
     I2cStatus recover() {
-        mmio::modify(base_ + reg::CR1, reg::CR1_PE, 0);
+        modify(reg::CR1, reg::CR1_PE, 0);
         pins_.to_gpio();
         pins_.scl(true);
         pins_.sda(true);
@@ -123,8 +131,8 @@ template <class Pins, class Clock> class Master {
         half_bit();
         const bool free = pins_.sda_is_high() && pins_.scl_is_high();
         pins_.to_i2c();
-        mmio::reg32(base_ + reg::CR1) = reg::CR1_SWRST;
-        mmio::reg32(base_ + reg::CR1) = 0;
+        Access::write(base_ + reg::CR1, reg::CR1_SWRST);
+        Access::write(base_ + reg::CR1, 0);
         configure();
         return free ? I2cStatus{} : I2cStatus{Err{I2cError::BusBusy}};
     }
@@ -133,16 +141,20 @@ template <class Pins, class Clock> class Master {
 
   private:
     void configure() {
-        mmio::reg32(base_ + reg::CR1) = 0;
-        mmio::reg32(base_ + reg::CR2) = timing_.freq_mhz;
-        mmio::reg32(base_ + reg::CCR) = (timing_.fast ? reg::CCR_FS : 0u) | timing_.ccr;
-        mmio::reg32(base_ + reg::TRISE) = timing_.trise;
-        mmio::reg32(base_ + reg::CR1) = reg::CR1_PE;
+        Access::write(base_ + reg::CR1, 0);
+        Access::write(base_ + reg::CR2, timing_.freq_mhz);
+        Access::write(base_ + reg::CCR, (timing_.fast ? reg::CCR_FS : 0u) | timing_.ccr);
+        Access::write(base_ + reg::TRISE, timing_.trise);
+        Access::write(base_ + reg::CR1, reg::CR1_PE);
     }
 
     void half_bit() { clock_.delay_us(5); } // 100 kHz during recovery
 
-    std::uint32_t sr1() { return mmio::reg32(base_ + reg::SR1); }
+    void modify(std::uintptr_t offset, std::uint32_t clear, std::uint32_t set) {
+        Access::write(base_ + offset, (Access::read(base_ + offset) & ~clear) | set);
+    }
+
+    std::uint32_t sr1() { return Access::read(base_ + reg::SR1); }
 
     /// Waits until any bit of `mask` is set in SR1; an error flag ends the wait early.
     I2cStatus wait_sr1(std::uint32_t mask) {
@@ -150,15 +162,15 @@ template <class Pins, class Clock> class Master {
         for (std::uint32_t spins = 0; spins < MAX_SPINS; ++spins) {
             const std::uint32_t s = sr1();
             if ((s & reg::SR1_ARLO) != 0) {
-                mmio::reg32(base_ + reg::SR1) = ~reg::SR1_ARLO; // rc_w0
+                Access::write(base_ + reg::SR1, ~reg::SR1_ARLO); // rc_w0
                 return Err{I2cError::ArbitrationLost};
             }
             if ((s & reg::SR1_BERR) != 0) {
-                mmio::reg32(base_ + reg::SR1) = ~reg::SR1_BERR;
+                Access::write(base_ + reg::SR1, ~reg::SR1_BERR);
                 return Err{I2cError::BusBusy};
             }
             if ((s & reg::SR1_AF) != 0) {
-                mmio::reg32(base_ + reg::SR1) = ~reg::SR1_AF;
+                Access::write(base_ + reg::SR1, ~reg::SR1_AF);
                 return Err{I2cError::DataNack}; // the caller maps it to AddressNack in EV5/EV6
             }
             if ((s & mask) != 0) {
@@ -176,17 +188,17 @@ template <class Pins, class Clock> class Master {
             // A bus still busy from someone else (or a slave holding SDA) before our START.
             const std::uint64_t deadline = clock_.now_us() + timeout_us_;
             std::uint32_t spins = 0;
-            while ((mmio::reg32(base_ + reg::SR2) & reg::SR2_BUSY) != 0) {
+            while ((Access::read(base_ + reg::SR2) & reg::SR2_BUSY) != 0) {
                 if (clock_.now_us() > deadline || ++spins >= MAX_SPINS) {
                     return Err{I2cError::BusBusy};
                 }
             }
         }
-        mmio::modify(base_ + reg::CR1, reg::CR1_POS, reg::CR1_START | reg::CR1_ACK);
+        modify(reg::CR1, reg::CR1_POS, reg::CR1_START | reg::CR1_ACK);
         if (const I2cStatus s = wait_sr1(reg::SR1_SB); !s.ok()) {
             return s;
         }
-        mmio::reg32(base_ + reg::DR) = static_cast<std::uint32_t>(address << 1) | (read ? 1u : 0u);
+        Access::write(base_ + reg::DR, static_cast<std::uint32_t>(address << 1) | (read ? 1u : 0u));
         repeated_ = true;
         const I2cStatus s = wait_sr1(reg::SR1_ADDR);
         if (!s.ok() && s.error() == I2cError::DataNack) {
@@ -197,8 +209,8 @@ template <class Pins, class Clock> class Master {
 
     /// EV6: ADDR is cleared by reading SR1 then SR2 (the loads must happen: volatile reads).
     void clear_addr() {
-        const std::uint32_t sr1_value = mmio::reg32(base_ + reg::SR1);
-        const std::uint32_t sr2_value = mmio::reg32(base_ + reg::SR2);
+        const std::uint32_t sr1_value = Access::read(base_ + reg::SR1);
+        const std::uint32_t sr2_value = Access::read(base_ + reg::SR2);
         (void)sr1_value;
         (void)sr2_value;
     }
@@ -208,20 +220,20 @@ template <class Pins, class Clock> class Master {
             if (const I2cStatus s = wait_sr1(reg::SR1_TXE); !s.ok()) {
                 return s;
             }
-            mmio::reg32(base_ + reg::DR) = tx[i];
+            Access::write(base_ + reg::DR, tx[i]);
         }
         return wait_sr1(reg::SR1_BTF); // last byte shifted out and acknowledged
     }
 
-    std::uint8_t dr() { return static_cast<std::uint8_t>(mmio::reg32(base_ + reg::DR) & 0xFFu); }
-    void set_stop() { mmio::modify(base_ + reg::CR1, 0, reg::CR1_STOP); }
+    std::uint8_t dr() { return static_cast<std::uint8_t>(Access::read(base_ + reg::DR) & 0xFFu); }
+    void set_stop() { modify(reg::CR1, 0, reg::CR1_STOP); }
 
     /// Master receiver after the address was sent with R (EV6 pending), RM0008 §26.3.3.
     I2cStatus receive(std::uint8_t* rx, std::size_t n) {
         if (n == 1) {
-            mmio::modify(base_ + reg::CR1, reg::CR1_ACK, 0); // NACK the only byte
+            modify(reg::CR1, reg::CR1_ACK, 0); // NACK the only byte
             {
-                cortex_m::CriticalSection lock; // ES096: ADDR clear and STOP back to back
+                typename Access::Lock lock; // ES096: ADDR clear and STOP back to back
                 clear_addr();
                 set_stop();
             }
@@ -233,18 +245,18 @@ template <class Pins, class Clock> class Master {
         }
         if (n == 2) {
             // POS: the NACK applies to the byte after the one being received.
-            mmio::modify(base_ + reg::CR1, reg::CR1_ACK, reg::CR1_POS);
+            modify(reg::CR1, reg::CR1_ACK, reg::CR1_POS);
             clear_addr();
             if (const I2cStatus s = wait_sr1(reg::SR1_BTF); !s.ok()) {
                 return s;
             }
             {
-                cortex_m::CriticalSection lock;
+                typename Access::Lock lock;
                 set_stop();
                 rx[0] = dr();
                 rx[1] = dr();
             }
-            mmio::modify(base_ + reg::CR1, reg::CR1_POS, 0);
+            modify(reg::CR1, reg::CR1_POS, 0);
             return {};
         }
         clear_addr(); // ACK stays set for all but the last byte
@@ -259,9 +271,9 @@ template <class Pins, class Clock> class Master {
         if (const I2cStatus s = wait_sr1(reg::SR1_BTF); !s.ok()) {
             return s;
         }
-        mmio::modify(base_ + reg::CR1, reg::CR1_ACK, 0);
+        modify(reg::CR1, reg::CR1_ACK, 0);
         {
-            cortex_m::CriticalSection lock;
+            typename Access::Lock lock;
             rx[i++] = dr();
             set_stop();
             rx[i++] = dr();
@@ -277,7 +289,7 @@ template <class Pins, class Clock> class Master {
         repeated_ = false;
         const std::uint64_t deadline = clock_.now_us() + timeout_us_;
         for (std::uint32_t spins = 0; spins < MAX_SPINS; ++spins) {
-            if ((mmio::reg32(base_ + reg::CR1) & reg::CR1_STOP) == 0) {
+            if ((Access::read(base_ + reg::CR1) & reg::CR1_STOP) == 0) {
                 return {}; // ES096: never set START while STOP is still pending
             }
             if (clock_.now_us() > deadline) {
