@@ -23,6 +23,7 @@ struct FakeI2c {
     static inline std::uint32_t cr1 = 0;
     static inline std::uint32_t sr1_extra = 0; ///< flags to add to SR1 (e.g. AF) once
     static inline bool busy = false;
+    static inline hal::host::SimClock* clock = nullptr; ///< advanced 1 us per status poll
     static inline bool nack_address = false; ///< AF after the next address byte
     static inline bool address_next = false; ///< the next DR write is an address (after START)
     static inline std::deque<std::uint8_t> data;
@@ -47,6 +48,10 @@ struct FakeI2c {
             return v;
         }
         case r::SR2:
+            if (busy && clock != nullptr) {
+                clock->delay_us(1);
+                return r::SR2_BUSY;
+            }
             log.emplace_back("SR2");
             return busy ? r::SR2_BUSY : 0u;
         case r::DR: {
@@ -224,12 +229,16 @@ TEST_F(I2cV1, AcknowledgeFailureOnTheAddressIsAnAddressNackWithStop) {
 
 TEST_F(I2cV1, BusyBusBeforeStartIsBusBusyWithinTheTimeLimit) {
     FakeI2c::busy = true;
+    FakeI2c::clock = &clock;
     const std::uint8_t tx[1] = {0x75};
     const std::uint64_t t0 = clock.now_us();
     const auto s = master.write(0x68, tx, 1);
+    FakeI2c::clock = nullptr;
     ASSERT_FALSE(s.ok());
     EXPECT_EQ(s.error(), hal::I2cError::BusBusy);
-    EXPECT_EQ(clock.now_us(), t0) << "bounded by the spin cap when the clock does not move";
+    // 20 byte times at 400 kHz: 20 * 23 us.
+    EXPECT_NEAR(static_cast<double>(clock.now_us() - t0), 460.0, 3.0);
+    EXPECT_EQ(std::count(FakeI2c::log.begin(), FakeI2c::log.end(), "CR1 START ACK"), 0) << "no START";
 }
 
 TEST_F(I2cV1, RecoveryPulsesSclUntilSdaIsReleasedThenStopsAndResets) {
