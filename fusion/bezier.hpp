@@ -16,8 +16,7 @@ namespace fusion {
 
 /// Point at t in [0, 1] of the Bezier curve with control points p; t = 0 gives p[0], 1 gives
 /// p[N-1].
-template <class T, std::size_t N>
-constexpr Vec3<T> bezier(const std::array<Vec3<T>, N>& p, T t) {
+template <class T, std::size_t N> constexpr Vec3<T> bezier(const std::array<Vec3<T>, N>& p, T t) {
     static_assert(N >= 1, "a Bezier curve needs at least one control point");
     std::array<Vec3<T>, N> w = p;
     for (std::size_t level = N - 1; level > 0; --level) {
@@ -57,8 +56,7 @@ constexpr std::array<Quaternion<T>, N> hemisphere_consistent(std::array<Quaterni
 
 /// Orientation at t in [0, 1] of the spherical Bezier curve with unit control quaternions q
 /// (de Casteljau with slerp, after hemisphere_consistent()). Ends: q[0] and +-q[N-1].
-template <class T, std::size_t N>
-Quaternion<T> bezier(const std::array<Quaternion<T>, N>& q, T t) {
+template <class T, std::size_t N> Quaternion<T> bezier(const std::array<Quaternion<T>, N>& q, T t) {
     static_assert(N >= 1, "a Bezier curve needs at least one control point");
     std::array<Quaternion<T>, N> w = hemisphere_consistent(q);
     for (std::size_t level = N - 1; level > 0; --level) {
@@ -70,8 +68,7 @@ Quaternion<T> bezier(const std::array<Quaternion<T>, N>& q, T t) {
 }
 
 /// A position and an orientation together.
-template <class T>
-struct Pose {
+template <class T> struct Pose {
     Vec3<T> position;
     Quaternion<T> orientation;
 };

@@ -31,20 +31,29 @@
 namespace fusion {
 
 /// Axis sequence, named in the order the angles are given.
-enum class EulerSequence : std::uint8_t { XYZ, XZY, YXZ, YZX, ZXY, ZYX, XYX, XZX, YXY, YZY, ZXZ, ZYZ };
+enum class EulerSequence : std::uint8_t {
+    XYZ,
+    XZY,
+    YXZ,
+    YZX,
+    ZXY,
+    ZYX,
+    XYX,
+    XZX,
+    YXY,
+    YZY,
+    ZXZ,
+    ZYZ
+};
 inline constexpr int euler_sequence_count = 12;
 
 enum class EulerConvention : std::uint8_t { intrinsic, extrinsic };
 
 /// Three angles in radians, in the order of the sequence's axes.
-template <class T>
-struct EulerAngles {
-    T first, second, third;
-};
+template <class T> struct EulerAngles { T first, second, third; };
 
 /// to_euler() result: the angles and whether the gimbal-lock rule was applied.
-template <class T>
-struct EulerResult {
+template <class T> struct EulerResult {
     EulerAngles<T> angles;
     bool gimbal_lock;
 };
@@ -81,22 +90,19 @@ constexpr bool is_proper_euler(EulerSequence seq) {
 /// lock: 1e-7 rad for double (SciPy's threshold), 1e-4 rad for float (where c, d of
 /// Bernardes-Viollet carry ~1e-7 absolute rounding, so the split of the first and third angles
 /// is already uncertain by ~1e-3 rad there).
-template <class T>
-constexpr T gimbal_lock_threshold() {
+template <class T> constexpr T gimbal_lock_threshold() {
     return sizeof(T) >= sizeof(double) ? T(1.0e-7L) : T(1.0e-4L);
 }
 
 namespace detail {
 
 /// Component of q along axis 0/1/2.
-template <class T>
-constexpr T axis_component(const Quaternion<T>& q, int axis) {
+template <class T> constexpr T axis_component(const Quaternion<T>& q, int axis) {
     return axis == 0 ? q.x : (axis == 1 ? q.y : q.z);
 }
 
 /// q * (c, s e_axis): right-multiplication by an elementary rotation quaternion (8 multiplies).
-template <class T>
-constexpr Quaternion<T> mul_axis(const Quaternion<T>& q, int axis, T c, T s) {
+template <class T> constexpr Quaternion<T> mul_axis(const Quaternion<T>& q, int axis, T c, T s) {
     switch (axis) {
     case 0: return {q.w * c - q.x * s, q.x * c + q.w * s, q.y * c + q.z * s, q.z * c - q.y * s};
     case 1: return {q.w * c - q.y * s, q.x * c - q.z * s, q.y * c + q.w * s, q.z * c + q.x * s};
@@ -104,14 +110,11 @@ constexpr Quaternion<T> mul_axis(const Quaternion<T>& q, int axis, T c, T s) {
     }
 }
 
-template <class T>
-Quaternion<T> axis_quaternion(int axis, T angle_rad) {
-    return mul_axis(Quaternion<T>::identity(), axis, cos(angle_rad / T(2)),
-                    sin(angle_rad / T(2)));
+template <class T> Quaternion<T> axis_quaternion(int axis, T angle_rad) {
+    return mul_axis(Quaternion<T>::identity(), axis, cos(angle_rad / T(2)), sin(angle_rad / T(2)));
 }
 
-template <class T>
-T wrap_signed_pi(T a) {
+template <class T> T wrap_signed_pi(T a) {
     return a > pi_v<T> ? a - T(2) * pi_v<T> : (a < -pi_v<T> ? a + T(2) * pi_v<T> : a);
 }
 
@@ -189,9 +192,28 @@ EulerResult<T> to_euler(EulerSequence seq, EulerConvention convention, const Qua
     }
     t1 = detail::wrap_signed_pi(t1);
     t3 = detail::wrap_signed_pi(t3);
-    const EulerAngles<T> angles = extrinsic ? EulerAngles<T>{t1, theta2, t3}
-                                            : EulerAngles<T>{t3, theta2, t1};
+    const EulerAngles<T> angles =
+        extrinsic ? EulerAngles<T>{t1, theta2, t3} : EulerAngles<T>{t3, theta2, t1};
     return {angles, at_zero || at_pi};
+}
+
+/// The three angles converted with f (deg_to_rad or rad_to_deg).
+template <class T, class F> constexpr EulerAngles<T> map_angles(const EulerAngles<T>& e, F f) {
+    return {f(e.first), f(e.second), f(e.third)};
+}
+
+/// from_euler() with the angles in degrees.
+template <class T>
+Quaternion<T> from_euler_deg(EulerSequence seq, EulerConvention convention,
+                             const EulerAngles<T>& deg) {
+    return from_euler(seq, convention, map_angles(deg, deg_to_rad<T>));
+}
+
+/// to_euler() with the angles in degrees (same ranges: [-180, 180], [-90, 90] or [0, 180]).
+template <class T>
+EulerResult<T> to_euler_deg(EulerSequence seq, EulerConvention convention, const Quaternion<T>& q) {
+    const EulerResult<T> r = to_euler(seq, convention, q);
+    return {map_angles(r.angles, rad_to_deg<T>), r.gimbal_lock};
 }
 
 /// Interpolates Euler angles component by component, each the short way round the circle

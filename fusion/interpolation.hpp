@@ -56,10 +56,12 @@ Quaternion<T> nlerp(const Quaternion<T>& a, const Quaternion<T>& b, T t,
 /// antipodal inputs (the same orientation the long way: a full turn) have no unique great circle;
 /// one through a * (0, 1, 0, 0) is used and the t = 1 end is -a to rounding. Never NaN.
 template <class T>
-Quaternion<T> slerp(const Quaternion<T>& a, const Quaternion<T>& b, T t, Path path = Path::shortest) {
+Quaternion<T> slerp(const Quaternion<T>& a, const Quaternion<T>& b, T t,
+                    Path path = Path::shortest) {
     // b is used as sign * b; the sign goes into its weight at the end (no flipped copy).
     const T raw = a.dot(b);
-    const bool flip = (path == Path::shortest && raw < T(0)) || (path == Path::long_way && raw > T(0));
+    const bool flip =
+        (path == Path::shortest && raw < T(0)) || (path == Path::long_way && raw > T(0));
     const T sign = flip ? T(-1) : T(1);
     const T d = raw * sign;
     T ka = T(1) - t;

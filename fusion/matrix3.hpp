@@ -10,8 +10,7 @@
 namespace fusion {
 
 /// Row-major 3x3 matrix: m[row][col].
-template <class T>
-struct Mat3 {
+template <class T> struct Mat3 {
     T m[3][3];
 
     static constexpr Mat3 identity() {
@@ -26,7 +25,8 @@ struct Mat3 {
     constexpr T& operator()(int row, int col) { return m[row][col]; }
 
     constexpr Mat3 transpose() const {
-        return {{{m[0][0], m[1][0], m[2][0]}, {m[0][1], m[1][1], m[2][1]},
+        return {{{m[0][0], m[1][0], m[2][0]},
+                 {m[0][1], m[1][1], m[2][1]},
                  {m[0][2], m[1][2], m[2][2]}}};
     }
     constexpr T trace() const { return m[0][0] + m[1][1] + m[2][2]; }
@@ -53,8 +53,7 @@ struct Mat3 {
 };
 
 /// Elementary rotation by `angle_rad` about coordinate axis `axis` (0 = x, 1 = y, 2 = z), active.
-template <class T>
-Mat3<T> axis_rotation_matrix(int axis, T angle_rad) {
+template <class T> Mat3<T> axis_rotation_matrix(int axis, T angle_rad) {
     const T c = detail::cos(angle_rad);
     const T s = detail::sin(angle_rad);
     Mat3<T> r = Mat3<T>::identity();
@@ -69,8 +68,7 @@ Mat3<T> axis_rotation_matrix(int axis, T angle_rad) {
 
 /// Rotation matrix of a unit quaternion (Sola 2017 eq. 115): v_earth = R v_sensor.
 /// q and -q give the same matrix (every term is quadratic in q).
-template <class T>
-constexpr Mat3<T> to_matrix(const Quaternion<T>& q) {
+template <class T> constexpr Mat3<T> to_matrix(const Quaternion<T>& q) {
     // Doubling first (exact) saves six multiplies: (2x) y == 2 (x y) bit for bit.
     const T tx = T(2) * q.x, ty = T(2) * q.y, tz = T(2) * q.z;
     const T txx = tx * q.x, tyy = ty * q.y, tzz = tz * q.z;
@@ -91,8 +89,7 @@ constexpr Mat3<T> to_matrix(const Quaternion<T>& q) {
 /// division by a small number. Normalising |p| also makes slightly non-orthonormal input
 /// (accumulated rounding, a matrix printed with 6 digits) yield the nearby unit quaternion.
 /// The result has w >= 0.
-template <class T>
-Quaternion<T> from_matrix(const Mat3<T>& r) {
+template <class T> Quaternion<T> from_matrix(const Mat3<T>& r) {
     const T d0 = r.m[0][0], d1 = r.m[1][1], d2 = r.m[2][2];
     const T tr = d0 + d1 + d2;
     Quaternion<T> p{};

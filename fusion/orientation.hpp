@@ -7,7 +7,7 @@
 #include "fusion/bezier.hpp"     // de Casteljau Bezier in R3 and on S3, poses
 #include "fusion/euler.hpp"      // 12 sequences, intrinsic/extrinsic, gimbal-lock flag
 #include "fusion/interpolation.hpp" // lerp, nlerp, slerp
-#include "fusion/matrix3.hpp"    // Mat3, to_matrix, from_matrix (Shepperd)
-#include "fusion/quaternion.hpp" // Quaternion (Hamilton, scalar first), rotate
-#include "fusion/squad.hpp"      // squad, KeyframeSpline
-#include "fusion/vector3.hpp"    // Vec3
+#include "fusion/matrix3.hpp"       // Mat3, to_matrix, from_matrix (Shepperd)
+#include "fusion/quaternion.hpp"    // Quaternion (Hamilton, scalar first), rotate
+#include "fusion/squad.hpp"         // squad, KeyframeSpline
+#include "fusion/vector3.hpp"       // Vec3

@@ -20,8 +20,7 @@
 
 namespace fusion {
 
-template <class T>
-struct Quaternion {
+template <class T> struct Quaternion {
     T w, x, y, z;
 
     static constexpr Quaternion identity() { return {T(1), T(0), T(0), T(0)}; }
@@ -105,25 +104,20 @@ template <class T>
 constexpr Quaternion<T> operator-(const Quaternion<T>& a, const Quaternion<T>& b) {
     return {a.w - b.w, a.x - b.x, a.y - b.y, a.z - b.z};
 }
-template <class T>
-constexpr Quaternion<T> operator*(const Quaternion<T>& q, T s) {
+template <class T> constexpr Quaternion<T> operator*(const Quaternion<T>& q, T s) {
     return {q.w * s, q.x * s, q.y * s, q.z * s};
 }
-template <class T>
-constexpr Quaternion<T> operator*(T s, const Quaternion<T>& q) {
+template <class T> constexpr Quaternion<T> operator*(T s, const Quaternion<T>& q) {
     return q * s;
 }
 
-template <class T>
-constexpr T dot(const Quaternion<T>& a, const Quaternion<T>& b) {
+template <class T> constexpr T dot(const Quaternion<T>& a, const Quaternion<T>& b) {
     return a.dot(b);
 }
-template <class T>
-constexpr Quaternion<T> conjugate(const Quaternion<T>& q) {
+template <class T> constexpr Quaternion<T> conjugate(const Quaternion<T>& q) {
     return q.conjugate();
 }
-template <class T>
-Quaternion<T> normalized(const Quaternion<T>& q) {
+template <class T> Quaternion<T> normalized(const Quaternion<T>& q) {
     return q.normalized();
 }
 

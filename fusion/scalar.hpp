@@ -11,104 +11,87 @@
 namespace fusion {
 
 /// pi in the scalar type T.
-template <class T>
-inline constexpr T pi_v = T(3.14159265358979323846264338327950288L);
+template <class T> inline constexpr T pi_v = T(3.14159265358979323846264338327950288L);
 
 namespace detail {
 
-template <class T>
-constexpr T abs(T v) {
+template <class T> constexpr T abs(T v) {
     return v < T(0) ? -v : v;
 }
 
-template <class T>
-constexpr T min(T a, T b) {
+template <class T> constexpr T min(T a, T b) {
     return b < a ? b : a;
 }
 
-template <class T>
-constexpr T max(T a, T b) {
+template <class T> constexpr T max(T a, T b) {
     return a < b ? b : a;
 }
 
 /// Clamp v into [lo, hi].
-template <class T>
-constexpr T clamp(T v, T lo, T hi) {
+template <class T> constexpr T clamp(T v, T lo, T hi) {
     return v < lo ? lo : (hi < v ? hi : v);
 }
 
-template <class T>
-T sqrt(T v) {
+template <class T> T sqrt(T v) {
     using std::sqrt;
     return sqrt(v);
 }
 
-template <class T>
-T sin(T v) {
+template <class T> T sin(T v) {
     using std::sin;
     return sin(v);
 }
 
-template <class T>
-T cos(T v) {
+template <class T> T cos(T v) {
     using std::cos;
     return cos(v);
 }
 
-template <class T>
-T atan2(T y, T x) {
+template <class T> T atan2(T y, T x) {
     using std::atan2;
     return atan2(y, x);
 }
 
-template <class T>
-T acos(T v) {
+template <class T> T acos(T v) {
     using std::acos;
     return acos(v);
 }
 
 /// acos with its argument clamped to [-1, 1], so rounding never yields NaN.
-template <class T>
-T acos_clamped(T v) {
+template <class T> T acos_clamped(T v) {
     using std::acos;
     return acos(clamp(v, T(-1), T(1)));
 }
 
 /// asin with its argument clamped to [-1, 1], so rounding never yields NaN.
-template <class T>
-T asin_clamped(T v) {
+template <class T> T asin_clamped(T v) {
     using std::asin;
     return asin(clamp(v, T(-1), T(1)));
 }
 
-template <class T>
-T exp(T v) {
+template <class T> T exp(T v) {
     using std::exp;
     return exp(v);
 }
 
-template <class T>
-T log(T v) {
+template <class T> T log(T v) {
     using std::log;
     return log(v);
 }
 
-template <class T>
-T floor(T v) {
+template <class T> T floor(T v) {
     using std::floor;
     return floor(v);
 }
 
 /// Machine epsilon of T (1 ulp at 1.0).
-template <class T>
-constexpr T epsilon() {
+template <class T> constexpr T epsilon() {
     return std::numeric_limits<T>::epsilon();
 }
 
 /// Square-root of the machine epsilon of T: the usual threshold below which a series expansion
 /// (sin(x)/x ~ 1 - x^2/6) is exact to rounding.
-template <class T>
-constexpr T small_angle() {
+template <class T> constexpr T small_angle() {
     return sizeof(T) >= sizeof(double) ? T(1.0e-8L) : T(3.5e-4L);
 }
 

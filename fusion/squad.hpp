@@ -48,8 +48,7 @@ constexpr void make_hemisphere_consistent(Quaternion<T>* keys, std::size_t count
 /// itself. Keys need not be hemisphere-consistent: each segment flips its four neighbours locally,
 /// so a sample carries the sign of the key that starts its segment (sample_path() makes a whole
 /// output sequence sign-continuous).
-template <class T>
-struct KeyframeSpline {
+template <class T> struct KeyframeSpline {
     const Quaternion<T>* keys;
     std::size_t count;
     T start_s = T(0);    ///< time of keys[0]
@@ -93,7 +92,7 @@ struct KeyframeSpline {
         }
     }
 
-private:
+  private:
     static constexpr Quaternion<T> align(const Quaternion<T>& ref, const Quaternion<T>& q) {
         return ref.dot(q) < T(0) ? -q : q;
     }

@@ -5,8 +5,7 @@
 
 namespace fusion {
 
-template <class T>
-struct Vec3 {
+template <class T> struct Vec3 {
     T x, y, z;
 
     static constexpr Vec3 zero() { return {T(0), T(0), T(0)}; }
@@ -45,47 +44,37 @@ struct Vec3 {
     }
 };
 
-template <class T>
-constexpr Vec3<T> operator+(const Vec3<T>& a, const Vec3<T>& b) {
+template <class T> constexpr Vec3<T> operator+(const Vec3<T>& a, const Vec3<T>& b) {
     return {a.x + b.x, a.y + b.y, a.z + b.z};
 }
-template <class T>
-constexpr Vec3<T> operator-(const Vec3<T>& a, const Vec3<T>& b) {
+template <class T> constexpr Vec3<T> operator-(const Vec3<T>& a, const Vec3<T>& b) {
     return {a.x - b.x, a.y - b.y, a.z - b.z};
 }
-template <class T>
-constexpr Vec3<T> operator*(const Vec3<T>& v, T s) {
+template <class T> constexpr Vec3<T> operator*(const Vec3<T>& v, T s) {
     return {v.x * s, v.y * s, v.z * s};
 }
-template <class T>
-constexpr Vec3<T> operator*(T s, const Vec3<T>& v) {
+template <class T> constexpr Vec3<T> operator*(T s, const Vec3<T>& v) {
     return {s * v.x, s * v.y, s * v.z};
 }
-template <class T>
-constexpr Vec3<T> operator/(const Vec3<T>& v, T s) {
+template <class T> constexpr Vec3<T> operator/(const Vec3<T>& v, T s) {
     return {v.x / s, v.y / s, v.z / s};
 }
 
-template <class T>
-constexpr T dot(const Vec3<T>& a, const Vec3<T>& b) {
+template <class T> constexpr T dot(const Vec3<T>& a, const Vec3<T>& b) {
     return a.dot(b);
 }
-template <class T>
-constexpr Vec3<T> cross(const Vec3<T>& a, const Vec3<T>& b) {
+template <class T> constexpr Vec3<T> cross(const Vec3<T>& a, const Vec3<T>& b) {
     return a.cross(b);
 }
-template <class T>
-T norm(const Vec3<T>& v) {
+template <class T> T norm(const Vec3<T>& v) {
     return v.norm();
 }
-template <class T>
-Vec3<T> normalized(const Vec3<T>& v) {
+template <class T> Vec3<T> normalized(const Vec3<T>& v) {
     return v.normalized();
 }
 
 /// Linear interpolation (1 - t) a + t b; t = 0 gives a and t = 1 gives b exactly.
-template <class T>
-constexpr Vec3<T> lerp(const Vec3<T>& a, const Vec3<T>& b, T t) {
+template <class T> constexpr Vec3<T> lerp(const Vec3<T>& a, const Vec3<T>& b, T t) {
     return a * (T(1) - t) + b * t;
 }
 

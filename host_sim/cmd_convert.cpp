@@ -36,7 +36,8 @@ bool convert_text(const Options& o, const std::string& text, long line) {
     std::string bad;
     const std::optional<std::vector<double>> values = rio::parse_numbers(text, bad);
     const std::size_t want = rio::value_count(o.from.format);
-    const std::string what = std::to_string(want) + " numbers for --from " + rio::format_name(o.from.format);
+    const std::string what =
+        std::to_string(want) + " numbers for --from " + rio::format_name(o.from.format);
     if (!values) {
         std::fprintf(stderr, "%sexpected %s, got '%s' which is not a finite number\n",
                      where_prefix(line).c_str(), what.c_str(), bad.c_str());
@@ -58,8 +59,9 @@ bool convert_text(const Options& o, const std::string& text, long line) {
     std::fwrite(out.data(), 1, out.size(), stdout);
     std::fputc('\n', stdout);
     if (gimbal) {
-        std::fprintf(stderr, "%swarning: gimbal lock (second angle at its singular value); the third "
-                             "angle is set to 0\n",
+        std::fprintf(stderr,
+                     "%swarning: gimbal lock (second angle at its singular value); the third "
+                     "angle is set to 0\n",
                      where_prefix(line).c_str());
     }
     return true;
@@ -67,12 +69,13 @@ bool convert_text(const Options& o, const std::string& text, long line) {
 
 int run(const std::vector<std::string>& args) {
     imu_sim::cli::Parser parser(
-        kUsage, {{"from", '\0', true, "FORMAT  input representation (required)"},
-                 {"to", '\0', true, "FORMAT  output representation (required)"},
-                 {"seq", '\0', true, "SEQ  Euler sequence XYZ..ZYZ (default ZYX); lower case = extrinsic"},
-                 {"to-seq", '\0', true, "SEQ  Euler sequence of the output (default: --seq)"},
-                 {"extrinsic", '\0', false, "Euler angles about fixed axes (default intrinsic)"},
-                 {"deg", '\0', false, "angles in degrees (Euler, axis-angle angle, rotvec length)"}});
+        kUsage,
+        {{"from", '\0', true, "FORMAT  input representation (required)"},
+         {"to", '\0', true, "FORMAT  output representation (required)"},
+         {"seq", '\0', true, "SEQ  Euler sequence XYZ..ZYZ (default ZYX); lower case = extrinsic"},
+         {"to-seq", '\0', true, "SEQ  Euler sequence of the output (default: --seq)"},
+         {"extrinsic", '\0', false, "Euler angles about fixed axes (default intrinsic)"},
+         {"deg", '\0', false, "angles in degrees (Euler, axis-angle angle, rotvec length)"}});
     const std::optional<imu_sim::cli::Parsed> p = parser.parse(args);
     if (!p) {
         std::fprintf(stderr, "imu-sim convert: %s\n", parser.error().c_str());
@@ -87,9 +90,10 @@ int run(const std::vector<std::string>& args) {
         const std::optional<std::string> name = p->get(side);
         const std::optional<rio::Format> f = name ? rio::parse_format(*name) : std::nullopt;
         if (!f) {
-            std::fprintf(stderr,
-                         "imu-sim convert: --%s %s: expected quat, matrix, euler, axis-angle or rotvec\n",
-                         side, name ? name->c_str() : "missing");
+            std::fprintf(
+                stderr,
+                "imu-sim convert: --%s %s: expected quat, matrix, euler, axis-angle or rotvec\n",
+                side, name ? name->c_str() : "missing");
             return 2;
         }
         rio::Spec& spec = std::string(side) == "from" ? o.from : o.to;
@@ -102,8 +106,9 @@ int run(const std::vector<std::string>& args) {
         if (seq_name) {
             const std::optional<rio::ParsedSequence> seq = rio::parse_sequence(*seq_name);
             if (!seq) {
-                std::fprintf(stderr, "imu-sim convert: sequence '%s': expected one of XYZ XZY YXZ YZX "
-                                     "ZXY ZYX XYX XZX YXY YZY ZXZ ZYZ (lower case: extrinsic)\n",
+                std::fprintf(stderr,
+                             "imu-sim convert: sequence '%s': expected one of XYZ XZY YXZ YZX "
+                             "ZXY ZYX XYX XZX YXY YZY ZXZ ZYZ (lower case: extrinsic)\n",
                              seq_name->c_str());
                 return 2;
             }
@@ -137,7 +142,7 @@ int run(const std::vector<std::string>& args) {
     return 0;
 }
 
-const bool registered =
-    imu_sim::register_command({"convert", "convert rotations between quat, matrix, euler, axis-angle, rotvec", &run});
+const bool registered = imu_sim::register_command(
+    {"convert", "convert rotations between quat, matrix, euler, axis-angle, rotvec", &run});
 
 } // namespace

@@ -50,9 +50,13 @@ std::optional<Format> parse_format(const std::string& name) {
     return std::nullopt;
 }
 
-const char* format_name(Format format) { return info(format).name; }
+const char* format_name(Format format) {
+    return info(format).name;
+}
 
-std::size_t value_count(Format format) { return info(format).count; }
+std::size_t value_count(Format format) {
+    return info(format).count;
+}
 
 std::optional<ParsedSequence> parse_sequence(const std::string& name) {
     for (int s = 0; s < fusion::euler_sequence_count; ++s) {
@@ -128,8 +132,9 @@ std::optional<fusion::Quaterniond> to_quaternion(const Spec& spec, const std::ve
         return fusion::from_matrix(m);
     }
     case Format::euler:
-        return fusion::from_euler(spec.seq, spec.convention,
-                                  fusion::EulerAngles<double>{v[0] * unit, v[1] * unit, v[2] * unit});
+        return fusion::from_euler(
+            spec.seq, spec.convention,
+            fusion::EulerAngles<double>{v[0] * unit, v[1] * unit, v[2] * unit});
     case Format::axis_angle: {
         const fusion::Vec3d axis{v[0], v[1], v[2]};
         if (!(axis.norm() > 1e-12)) {
@@ -151,8 +156,7 @@ std::vector<double> from_quaternion(const Spec& spec, const fusion::Quaterniond&
     const double per_rad = spec.degrees ? 180.0 / fusion::pi_v<double> : 1.0;
     gimbal_lock = false;
     switch (spec.format) {
-    case Format::quat:
-        return {q.w, q.x, q.y, q.z};
+    case Format::quat: return {q.w, q.x, q.y, q.z};
     case Format::matrix: {
         const fusion::Mat3d m = fusion::to_matrix(q);
         return {m(0, 0), m(0, 1), m(0, 2), m(1, 0), m(1, 1), m(1, 2), m(2, 0), m(2, 1), m(2, 2)};

@@ -44,8 +44,8 @@ std::optional<std::vector<double>> parse_numbers(const std::string& text, std::s
 /// The rotation given by values (value_count(spec.format) of them). Quaternions need not be unit
 /// (they are normalised); matrices may be slightly non-orthonormal. On invalid values (zero
 /// quaternion or axis, a matrix that is not near a rotation) returns nullopt and sets error.
-std::optional<fusion::Quaterniond> to_quaternion(const Spec& spec, const std::vector<double>& values,
-                                                 std::string& error);
+std::optional<fusion::Quaterniond>
+to_quaternion(const Spec& spec, const std::vector<double>& values, std::string& error);
 
 /// Numbers of q in spec's representation. Quaternions are printed canonical (w >= 0), axis-angle
 /// with angle in [0, pi], Euler angles in the ranges of fusion/euler.hpp; gimbal_lock is set when

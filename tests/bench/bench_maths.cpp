@@ -18,8 +18,7 @@ namespace {
 
 constexpr std::size_t kBatch = 1024;
 
-template <class T>
-struct Inputs {
+template <class T> struct Inputs {
     std::vector<fusion::Quaternion<T>> q, r, near; ///< near: within 0.01 rad of q
     std::vector<Eigen::Quaternion<T>> eq, er, enear;
     std::vector<fusion::Vec3<T>> v;
@@ -42,7 +41,8 @@ struct Inputs {
             eq.emplace_back(T(a.w), T(a.x), T(a.y), T(a.z)); // Eigen: w first in the constructor
             er.emplace_back(T(b.w), T(b.x), T(b.y), T(b.z));
             const fusion::Quaternion<double> c =
-                a * fusion::from_rotation_vector(fusion::Vec3<double>{u(gen), u(gen), u(gen)} * 0.005);
+                a *
+                fusion::from_rotation_vector(fusion::Vec3<double>{u(gen), u(gen), u(gen)} * 0.005);
             near.push_back({T(c.w), T(c.x), T(c.y), T(c.z)});
             enear.emplace_back(T(c.w), T(c.x), T(c.y), T(c.z));
             v.push_back({T(u(gen)), T(u(gen)), T(u(gen))});
@@ -55,15 +55,15 @@ struct Inputs {
     }
 };
 
-template <class T>
-const Inputs<T>& inputs() {
+template <class T> const Inputs<T>& inputs() {
     static const Inputs<T> in;
     return in;
 }
 
 void finish(benchmark::State& state) {
-    state.counters["per_op"] = benchmark::Counter(static_cast<double>(state.iterations()) * static_cast<double>(kBatch),
-                                                  benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+    state.counters["per_op"] =
+        benchmark::Counter(static_cast<double>(state.iterations()) * static_cast<double>(kBatch),
+                           benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
 // Each body runs `expr` for i in [0, kBatch) and keeps the result alive.
@@ -71,7 +71,7 @@ void finish(benchmark::State& state) {
     void name(benchmark::State& state) {                                                           \
         const Inputs<T>& in = inputs<T>();                                                         \
         for (auto _ : state) {                                                                     \
-            for (std::size_t i = 0; i < kBatch; ++i) { \
+            for (std::size_t i = 0; i < kBatch; ++i) {                                             \
                 auto result = (expr);                                                              \
                 benchmark::DoNotOptimize(result);                                                  \
             }                                                                                      \
@@ -80,8 +80,7 @@ void finish(benchmark::State& state) {
     }                                                                                              \
     BENCHMARK(name)
 
-template <class T>
-Eigen::Quaternion<T> eigen_from_euler_zyx(const fusion::EulerAngles<T>& e) {
+template <class T> Eigen::Quaternion<T> eigen_from_euler_zyx(const fusion::EulerAngles<T>& e) {
     using AA = Eigen::AngleAxis<T>;
     using V = Eigen::Matrix<T, 3, 1>;
     return Eigen::Quaternion<T>(AA(e.first, V::UnitZ()) * AA(e.second, V::UnitY()) *
@@ -102,7 +101,8 @@ MATHS_BENCH(Eigen_from_matrix_float, float, Eigen::Quaternionf(in.em[i]));
 MATHS_BENCH(Fusion_from_euler_float, float, fusion::from_euler(kZYX, kIntrinsic, in.e[i]));
 MATHS_BENCH(Eigen_from_euler_float, float, eigen_from_euler_zyx(in.e[i]));
 MATHS_BENCH(Fusion_to_euler_float, float, fusion::to_euler(kZYX, kIntrinsic, in.q[i]));
-MATHS_BENCH(Eigen_to_euler_float, float, Eigen::Vector3f(in.eq[i].toRotationMatrix().eulerAngles(2, 1, 0)));
+MATHS_BENCH(Eigen_to_euler_float, float,
+            Eigen::Vector3f(in.eq[i].toRotationMatrix().eulerAngles(2, 1, 0)));
 MATHS_BENCH(Fusion_slerp_float, float, fusion::slerp(in.q[i], in.r[i], in.t[i]));
 MATHS_BENCH(Eigen_slerp_float, float, in.eq[i].slerp(in.t[i], in.er[i]));
 MATHS_BENCH(Fusion_slerp_near_float, float, fusion::slerp(in.q[i], in.near[i], in.t[i]));
@@ -119,7 +119,8 @@ MATHS_BENCH(Eigen_from_matrix_double, double, Eigen::Quaterniond(in.em[i]));
 MATHS_BENCH(Fusion_from_euler_double, double, fusion::from_euler(kZYX, kIntrinsic, in.e[i]));
 MATHS_BENCH(Eigen_from_euler_double, double, eigen_from_euler_zyx(in.e[i]));
 MATHS_BENCH(Fusion_to_euler_double, double, fusion::to_euler(kZYX, kIntrinsic, in.q[i]));
-MATHS_BENCH(Eigen_to_euler_double, double, Eigen::Vector3d(in.eq[i].toRotationMatrix().eulerAngles(2, 1, 0)));
+MATHS_BENCH(Eigen_to_euler_double, double,
+            Eigen::Vector3d(in.eq[i].toRotationMatrix().eulerAngles(2, 1, 0)));
 MATHS_BENCH(Fusion_slerp_double, double, fusion::slerp(in.q[i], in.r[i], in.t[i]));
 MATHS_BENCH(Eigen_slerp_double, double, in.eq[i].slerp(in.t[i], in.er[i]));
 MATHS_BENCH(Fusion_slerp_near_double, double, fusion::slerp(in.q[i], in.near[i], in.t[i]));

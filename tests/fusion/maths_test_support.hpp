@@ -6,10 +6,10 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
-#include <algorithm>
 #include <random>
 #include <string>
 
@@ -25,16 +25,19 @@ inline std::uint64_t test_seed() {
 
 /// A seeded generator whose seed goes into every failure message of the enclosing scope.
 class Rng {
-public:
+  public:
     Rng() : seed_(test_seed()), gen_(seed_), trace_(__FILE__, __LINE__, seed_message()) {}
 
-    double uniform(double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(gen_); }
+    double uniform(double lo, double hi) {
+        return std::uniform_real_distribution<double>(lo, hi)(gen_);
+    }
     int index(int n) { return std::uniform_int_distribution<int>(0, n - 1)(gen_); }
 
     /// Uniformly distributed unit quaternion (K. Shoemake, "Uniform random rotations", Graphics
     /// Gems III, 1992): from three uniforms u1, u2, u3.
     fusion::Quaterniond rotation() {
-        const double u1 = uniform(0.0, 1.0), u2 = uniform(0.0, 2.0 * fusion::pi_v<double>), u3 = uniform(0.0, 2.0 * fusion::pi_v<double>);
+        const double u1 = uniform(0.0, 1.0), u2 = uniform(0.0, 2.0 * fusion::pi_v<double>),
+                     u3 = uniform(0.0, 2.0 * fusion::pi_v<double>);
         const double a = std::sqrt(1.0 - u1), b = std::sqrt(u1);
         return {a * std::sin(u2), a * std::cos(u2), b * std::sin(u3), b * std::cos(u3)};
     }
@@ -52,10 +55,10 @@ public:
         }
     }
 
-private:
+  private:
     std::string seed_message() const {
-        return "random seed " + std::to_string(seed_) + " (rerun with FUSION_TEST_SEED=" +
-               std::to_string(seed_) + ")";
+        return "random seed " + std::to_string(seed_) +
+               " (rerun with FUSION_TEST_SEED=" + std::to_string(seed_) + ")";
     }
     std::uint64_t seed_;
     std::mt19937_64 gen_;
@@ -68,7 +71,9 @@ inline Eigen::Quaterniond to_eigen(const fusion::Quaterniond& q) {
 inline fusion::Quaterniond from_eigen(const Eigen::Quaterniond& q) {
     return {q.w(), q.x(), q.y(), q.z()};
 }
-inline Eigen::Vector3d to_eigen(const fusion::Vec3d& v) { return {v.x, v.y, v.z}; }
+inline Eigen::Vector3d to_eigen(const fusion::Vec3d& v) {
+    return {v.x, v.y, v.z};
+}
 inline Eigen::Matrix3d to_eigen(const fusion::Mat3d& m) {
     Eigen::Matrix3d r;
     for (int i = 0; i < 3; ++i) {

@@ -18,8 +18,8 @@ TEST(AxisAngle, MatchesEigenAngleAxisBothWays) {
         const Vec3d axis = rng.unit_vector();
         const double angle = rng.uniform(0.0, kPi);
         const Quaterniond q = fusion::from_axis_angle(axis, angle);
-        const Quaterniond e = maths_test::from_eigen(
-            Eigen::Quaterniond(Eigen::AngleAxisd(angle, to_eigen(axis))));
+        const Quaterniond e =
+            maths_test::from_eigen(Eigen::Quaterniond(Eigen::AngleAxisd(angle, to_eigen(axis))));
         ASSERT_LT(maths_test::orientation_diff(q, e), 1e-15 * 4);
         const fusion::AxisAngle<double> back = fusion::to_axis_angle(q);
         ASSERT_NEAR(back.angle_rad, angle, 1e-14);
@@ -53,14 +53,14 @@ TEST(RotationVector, RoundTripsIncludingTinyAndHalfTurnAngles) {
     for (int n = 0; n < kCases; ++n) {
         const Vec3d axis = rng.unit_vector();
         const double pick = rng.uniform(0.0, 1.0);
-        const double angle = pick < 0.3 ? rng.uniform(0.0, 1e-9)
+        const double angle = pick < 0.3   ? rng.uniform(0.0, 1e-9)
                              : pick < 0.6 ? kPi - rng.uniform(0.0, 1e-9)
                                           : rng.uniform(0.0, kPi);
         const Vec3d r = axis * angle;
         const Quaterniond q = fusion::from_rotation_vector(r);
         ASSERT_NEAR(q.norm(), 1.0, 1e-15);
-        const Quaterniond e = maths_test::from_eigen(
-            Eigen::Quaterniond(Eigen::AngleAxisd(angle, to_eigen(axis))));
+        const Quaterniond e =
+            maths_test::from_eigen(Eigen::Quaterniond(Eigen::AngleAxisd(angle, to_eigen(axis))));
         ASSERT_LT(maths_test::orientation_diff(q, e), 1e-15 * 4);
         const Vec3d back = fusion::to_rotation_vector(q);
         ASSERT_LT((back - r).norm(), 1e-14) << "angle " << angle;

@@ -15,13 +15,15 @@ constexpr int kCases = 1000;
 /// Bernstein form of a cubic: sum C(3,i) (1-t)^(3-i) t^i p_i, the independent truth for R3.
 Vec3d bernstein_cubic(const std::array<Vec3d, 4>& p, double t) {
     const double s = 1.0 - t;
-    return p[0] * (s * s * s) + p[1] * (3 * s * s * t) + p[2] * (3 * s * t * t) + p[3] * (t * t * t);
+    return p[0] * (s * s * s) + p[1] * (3 * s * s * t) + p[2] * (3 * s * t * t) +
+           p[3] * (t * t * t);
 }
 
 TEST(BezierR3, MatchesTheBernsteinFormAndInterpolatesItsEndPoints) {
     Rng rng;
     for (int n = 0; n < kCases; ++n) {
-        const std::array<Vec3d, 4> p{rng.vector(5.0), rng.vector(5.0), rng.vector(5.0), rng.vector(5.0)};
+        const std::array<Vec3d, 4> p{rng.vector(5.0), rng.vector(5.0), rng.vector(5.0),
+                                     rng.vector(5.0)};
         const double t = rng.uniform(0.0, 1.0);
         ASSERT_LT(maths_test::max_abs_diff(fusion::bezier(p, t), bernstein_cubic(p, t)), 1e-13);
         ASSERT_LT(maths_test::max_abs_diff(fusion::bezier(p, 0.0), p[0]), 1e-300);
@@ -32,9 +34,12 @@ TEST(BezierR3, MatchesTheBernsteinFormAndInterpolatesItsEndPoints) {
 TEST(BezierR3, HasEndTangentsAlongTheControlPolygon) {
     Rng rng;
     for (int n = 0; n < kCases; ++n) {
-        const std::array<Vec3d, 4> p{rng.vector(5.0), rng.vector(5.0), rng.vector(5.0), rng.vector(5.0)};
-        ASSERT_LT(maths_test::max_abs_diff(fusion::bezier_tangent(p, 0.0), (p[1] - p[0]) * 3.0), 1e-13);
-        ASSERT_LT(maths_test::max_abs_diff(fusion::bezier_tangent(p, 1.0), (p[3] - p[2]) * 3.0), 1e-13);
+        const std::array<Vec3d, 4> p{rng.vector(5.0), rng.vector(5.0), rng.vector(5.0),
+                                     rng.vector(5.0)};
+        ASSERT_LT(maths_test::max_abs_diff(fusion::bezier_tangent(p, 0.0), (p[1] - p[0]) * 3.0),
+                  1e-13);
+        ASSERT_LT(maths_test::max_abs_diff(fusion::bezier_tangent(p, 1.0), (p[3] - p[2]) * 3.0),
+                  1e-13);
         // Central difference in the middle, as an independent check of the hodograph.
         const double t = rng.uniform(0.1, 0.9), h = 1e-6;
         const Vec3d numeric = (fusion::bezier(p, t + h) - fusion::bezier(p, t - h)) / (2 * h);
@@ -46,15 +51,15 @@ TEST(BezierR3, HasEndTangentsAlongTheControlPolygon) {
 }
 
 /// Angular velocity (body frame, rad per unit t) of a curve at t by a one-sided difference.
-template <class Curve>
-Vec3d angular_velocity(const Curve& curve, double t, double h) {
+template <class Curve> Vec3d angular_velocity(const Curve& curve, double t, double h) {
     return fusion::to_rotation_vector(curve(t).conjugate() * curve(t + h)) / h;
 }
 
 TEST(BezierS3, InterpolatesItsEndPointsWithUnitNorm) {
     Rng rng;
     for (int n = 0; n < kCases; ++n) {
-        const std::array<Quaterniond, 4> q{rng.rotation(), rng.rotation(), rng.rotation(), rng.rotation()};
+        const std::array<Quaterniond, 4> q{rng.rotation(), rng.rotation(), rng.rotation(),
+                                           rng.rotation()};
         ASSERT_LT(maths_test::orientation_diff(fusion::bezier(q, 0.0), q[0]), 1e-300);
         ASSERT_LT(maths_test::orientation_diff(fusion::bezier(q, 1.0), q[3]), 1e-15);
         for (int i = 1; i < 10; ++i) {
@@ -66,7 +71,8 @@ TEST(BezierS3, InterpolatesItsEndPointsWithUnitNorm) {
 TEST(BezierS3, HasEndTangentsTowardsTheNeighbouringControlPoints) {
     Rng rng;
     for (int n = 0; n < kCases; ++n) {
-        const std::array<Quaterniond, 4> q{rng.rotation(), rng.rotation(), rng.rotation(), rng.rotation()};
+        const std::array<Quaterniond, 4> q{rng.rotation(), rng.rotation(), rng.rotation(),
+                                           rng.rotation()};
         const std::array<Quaterniond, 4> c = fusion::hemisphere_consistent(q);
         const auto curve = [&](double t) { return fusion::bezier(q, t); };
         // At t = 0 the curve leaves q0 towards q1 at 3 times the q0 -> q1 angular velocity (as
@@ -87,9 +93,11 @@ TEST(BezierS3, OfDegreeOneIsSlerpAndIgnoresInputSigns) {
         const Quaterniond a = rng.rotation(), b = rng.rotation(), c = rng.rotation();
         const double t = rng.uniform(0.0, 1.0);
         const std::array<Quaterniond, 2> line{a, b};
-        ASSERT_LT(maths_test::orientation_diff(fusion::bezier(line, t), fusion::slerp(a, b, t)), 1e-15);
+        ASSERT_LT(maths_test::orientation_diff(fusion::bezier(line, t), fusion::slerp(a, b, t)),
+                  1e-15);
         const std::array<Quaterniond, 3> quad{a, b, c}, flipped{a, -b, -c};
-        ASSERT_LT(maths_test::orientation_diff(fusion::bezier(quad, t), fusion::bezier(flipped, t)), 1e-15);
+        ASSERT_LT(maths_test::orientation_diff(fusion::bezier(quad, t), fusion::bezier(flipped, t)),
+                  1e-15);
     }
 }
 

@@ -36,12 +36,16 @@ std::vector<Case> all_cases() {
     return cases;
 }
 
-/// The definition, built by Eigen: intrinsic R = R1(a) R2(b) R3(c), extrinsic R = R3(c) R2(b) R1(a).
+/// The definition, built by Eigen: intrinsic R = R1(a) R2(b) R3(c), extrinsic R = R3(c) R2(b)
+/// R1(a).
 Eigen::Matrix3d eigen_matrix(const Case& c, const EulerAngles<double>& e) {
     const fusion::EulerAxes ax = fusion::euler_axes(c.seq);
-    const Eigen::Matrix3d r1 = Eigen::AngleAxisd(e.first, maths_test::eigen_axis(ax.first)).toRotationMatrix();
-    const Eigen::Matrix3d r2 = Eigen::AngleAxisd(e.second, maths_test::eigen_axis(ax.second)).toRotationMatrix();
-    const Eigen::Matrix3d r3 = Eigen::AngleAxisd(e.third, maths_test::eigen_axis(ax.third)).toRotationMatrix();
+    const Eigen::Matrix3d r1 =
+        Eigen::AngleAxisd(e.first, maths_test::eigen_axis(ax.first)).toRotationMatrix();
+    const Eigen::Matrix3d r2 =
+        Eigen::AngleAxisd(e.second, maths_test::eigen_axis(ax.second)).toRotationMatrix();
+    const Eigen::Matrix3d r3 =
+        Eigen::AngleAxisd(e.third, maths_test::eigen_axis(ax.third)).toRotationMatrix();
     return c.convention == EulerConvention::intrinsic ? Eigen::Matrix3d(r1 * r2 * r3)
                                                       : Eigen::Matrix3d(r3 * r2 * r1);
 }
@@ -73,7 +77,8 @@ TEST(EulerToQuaternion, MatchesTheDefinitionBuiltByEigenForAllTwentyFourConventi
         SCOPED_TRACE(name_of(c));
         for (int n = 0; n < kCasesPerSequence; ++n) {
             // Any angles, not only the canonical ranges.
-            const EulerAngles<double> e{rng.uniform(-7.0, 7.0), rng.uniform(-7.0, 7.0), rng.uniform(-7.0, 7.0)};
+            const EulerAngles<double> e{rng.uniform(-7.0, 7.0), rng.uniform(-7.0, 7.0),
+                                        rng.uniform(-7.0, 7.0)};
             const Quaterniond q = fusion::from_euler(c.seq, c.convention, e);
             ASSERT_LT(maths_test::max_abs_diff(fusion::to_matrix(q), eigen_matrix(c, e)), 1e-14);
         }
@@ -116,7 +121,8 @@ TEST(QuaternionToEuler, DecomposesRandomRotationsWithinRangeForAllConventions) {
             const Quaterniond q = rng.rotation();
             const fusion::EulerResult<double> r = fusion::to_euler(c.seq, c.convention, q);
             expect_in_documented_range(c, r.angles);
-            ASSERT_LT(maths_test::max_abs_diff(fusion::to_matrix(q), eigen_matrix(c, r.angles)), 1e-14);
+            ASSERT_LT(maths_test::max_abs_diff(fusion::to_matrix(q), eigen_matrix(c, r.angles)),
+                      1e-14);
         }
     }
 }
@@ -185,12 +191,14 @@ TEST(QuaternionToEuler, RoundTripsOneTenMillionthRadianFromTheSingularity) {
             for (double offset : {1e-7, -1e-7, 2e-7, -2e-7}) {
                 const double second = singular + offset;
                 // Stay inside the documented range (proper Euler second in [0, pi]).
-                if (second < -kPi / 2 - 1e-9 || (fusion::is_proper_euler(c.seq) && (second < 0.0 || second > kPi)) ||
+                if (second < -kPi / 2 - 1e-9 ||
+                    (fusion::is_proper_euler(c.seq) && (second < 0.0 || second > kPi)) ||
                     (!fusion::is_proper_euler(c.seq) && std::abs(second) > kPi / 2)) {
                     continue;
                 }
                 for (int n = 0; n < kCasesPerSequence / 8; ++n) {
-                    const EulerAngles<double> e{rng.uniform(-kPi, kPi), second, rng.uniform(-kPi, kPi)};
+                    const EulerAngles<double> e{rng.uniform(-kPi, kPi), second,
+                                                rng.uniform(-kPi, kPi)};
                     const Quaterniond q = fusion::from_euler(c.seq, c.convention, e);
                     const fusion::EulerResult<double> r = fusion::to_euler(c.seq, c.convention, q);
                     const Quaterniond back = fusion::from_euler(c.seq, c.convention, r.angles);
@@ -240,7 +248,8 @@ TEST(QuaternionToEulerFloat, StaysWithinTwiceTheThresholdNearTheSingularity) {
             for (double k : {0.5, 0.99, 3.0, 30.0}) {
                 const double offset = k * static_cast<double>(thr);
                 const double second = singular + (singular > 0.0 ? -offset : offset);
-                const EulerAngles<float> e{static_cast<float>(rng.uniform(-kPi, kPi)), static_cast<float>(second),
+                const EulerAngles<float> e{static_cast<float>(rng.uniform(-kPi, kPi)),
+                                           static_cast<float>(second),
                                            static_cast<float>(rng.uniform(-kPi, kPi))};
                 const fusion::Quaternionf q = fusion::from_euler(c.seq, c.convention, e);
                 const fusion::EulerResult<float> r = fusion::to_euler(c.seq, c.convention, q);
@@ -255,6 +264,30 @@ TEST(QuaternionToEulerFloat, StaysWithinTwiceTheThresholdNearTheSingularity) {
     }
 }
 
+TEST(EulerDegrees, AgreeWithTheRadianFunctions) {
+    Rng rng;
+    for (const Case& c : all_cases()) {
+        const EulerAngles<double> deg{rng.uniform(-180, 180), rng.uniform(0, 90),
+                                      rng.uniform(-180, 180)};
+        const Quaterniond q = fusion::from_euler_deg(c.seq, c.convention, deg);
+        const EulerAngles<double> rad{fusion::deg_to_rad(deg.first), fusion::deg_to_rad(deg.second),
+                                      fusion::deg_to_rad(deg.third)};
+        EXPECT_LT(maths_test::orientation_diff(q, fusion::from_euler(c.seq, c.convention, rad)),
+                  1e-16);
+        const fusion::EulerResult<double> back = fusion::to_euler_deg(c.seq, c.convention, q);
+        EXPECT_NEAR(back.angles.second,
+                    fusion::rad_to_deg(fusion::to_euler(c.seq, c.convention, q).angles.second),
+                    1e-13);
+        EXPECT_LT(maths_test::orientation_diff(
+                      fusion::from_euler_deg(c.seq, c.convention, back.angles), q),
+                  1e-14);
+    }
+    // Yaw 90 deg: 90 deg about z.
+    const Quaterniond yaw = fusion::from_euler_deg(EulerSequence::ZYX, EulerConvention::intrinsic,
+                                                   EulerAngles<double>{90.0, 0.0, 0.0});
+    EXPECT_NEAR(yaw.z, std::sqrt(0.5), 2e-16);
+}
+
 TEST(EulerClosedForm, MatchesHandComputedRotations) {
     const double h = std::sqrt(0.5);
     // Intrinsic ZYX (yaw, pitch, roll) = (90 deg, 0, 0): 90 deg about z.
@@ -267,7 +300,8 @@ TEST(EulerClosedForm, MatchesHandComputedRotations) {
     const Quaterniond intr = fusion::from_euler(EulerSequence::ZYX, EulerConvention::intrinsic,
                                                 EulerAngles<double>{0.3, 0.2, 0.1});
     EXPECT_LT(maths_test::orientation_diff(ext, intr), 1e-16);
-    // Intrinsic XYZ (90, 90, 0) deg: R = Rx(90) Ry(90), so R (0, 0, 1) = Rx(90) (1, 0, 0) = (1, 0, 0).
+    // Intrinsic XYZ (90, 90, 0) deg: R = Rx(90) Ry(90), so R (0, 0, 1) = Rx(90) (1, 0, 0) = (1, 0,
+    // 0).
     q = fusion::from_euler(EulerSequence::XYZ, EulerConvention::intrinsic,
                            EulerAngles<double>{kPi / 2, kPi / 2, 0.0});
     const fusion::Vec3d v = q.rotate({0.0, 0.0, 1.0});

@@ -33,7 +33,8 @@ TEST(Slerp, MatchesEigenSlerp) {
     for (int n = 0; n < kCases; ++n) {
         const Quaterniond a = rng.rotation(), b = rng.rotation();
         const double t = rng.uniform(0.0, 1.0);
-        const Quaterniond e = maths_test::from_eigen(maths_test::to_eigen(a).slerp(t, maths_test::to_eigen(b)));
+        const Quaterniond e =
+            maths_test::from_eigen(maths_test::to_eigen(a).slerp(t, maths_test::to_eigen(b)));
         ASSERT_LT(maths_test::orientation_diff(fusion::slerp(a, b, t), e), 1e-13);
     }
 }
@@ -79,7 +80,8 @@ TEST(Slerp, MakesAFullTurnTheLongWayBetweenEqualOrientations) {
             const Quaterniond q = fusion::slerp(a, a, t, Path::long_way);
             ASSERT_NEAR(q.norm(), 1.0, 1e-15);
             // Rotation angle from a grows linearly to a full turn (2 pi t, folded into [0, pi]).
-            ASSERT_NEAR(fusion::angular_distance(a, q), t <= 0.5 ? 2 * kPi * t : 2 * kPi * (1 - t), 1e-12);
+            ASSERT_NEAR(fusion::angular_distance(a, q), t <= 0.5 ? 2 * kPi * t : 2 * kPi * (1 - t),
+                        1e-12);
         }
         ASSERT_LT((fusion::slerp(a, a, 1.0, Path::long_way) + a).norm(), 1e-15);
         ASSERT_LT((fusion::slerp(a, a, 0.5) - a).norm(), 1e-15);

@@ -130,7 +130,9 @@ TEST(QuaternionFloat, AgreesWithDoubleToFloatPrecision) {
     }
 }
 
-constexpr bool same(double a, double b) { return !(a < b) && !(b < a); }
+constexpr bool same(double a, double b) {
+    return !(a < b) && !(b < a);
+}
 constexpr Quaterniond kConstA{0.5, 0.5, 0.5, 0.5};
 static_assert(same((kConstA * kConstA.conjugate()).w, 1.0), "product and conjugate are constexpr");
 static_assert(same(kConstA.rotate({1.0, 0.0, 0.0}).y, 1.0), "rotate is constexpr (120 deg, 111)");

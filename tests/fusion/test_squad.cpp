@@ -35,8 +35,9 @@ TEST(SquadSpline, PassesThroughEveryKey) {
         const std::vector<Quaterniond> keys = random_keys(rng, 6);
         const KeyframeSpline<double> spline{keys.data(), keys.size()};
         for (std::size_t i = 0; i < keys.size(); ++i) {
-            ASSERT_LT(maths_test::orientation_diff(spline.at_parameter(static_cast<double>(i)), keys[i]),
-                      1e-14)
+            ASSERT_LT(
+                maths_test::orientation_diff(spline.at_parameter(static_cast<double>(i)), keys[i]),
+                1e-14)
                 << "key " << i;
         }
     }
@@ -51,7 +52,8 @@ TEST(SquadSpline, IsC1AtTheKeysWherePiecewiseSlerpIsNot) {
         const KeyframeSpline<double> spline{keys.data(), keys.size()};
         const auto squad_at = [&](double u) { return spline.at_parameter(u); };
         const auto slerp_at = [&](double u) {
-            const std::size_t i = std::min<std::size_t>(static_cast<std::size_t>(u), keys.size() - 2);
+            const std::size_t i =
+                std::min<std::size_t>(static_cast<std::size_t>(u), keys.size() - 2);
             return fusion::slerp(keys[i], keys[i + 1], u - static_cast<double>(i));
         };
         for (std::size_t i = 1; i + 1 < keys.size(); ++i) {
@@ -94,7 +96,8 @@ TEST(SquadSpline, GivesTheSameOrientationsWhateverTheKeySigns) {
         const KeyframeSpline<double> other{flipped.data(), flipped.size()};
         for (int j = 0; j <= 40; ++j) {
             const double u = 4.0 * j / 40.0;
-            ASSERT_LT(maths_test::orientation_diff(spline.at_parameter(u), other.at_parameter(u)), 1e-13);
+            ASSERT_LT(maths_test::orientation_diff(spline.at_parameter(u), other.at_parameter(u)),
+                      1e-13);
         }
     }
 }
@@ -105,7 +108,8 @@ TEST(SquadSpline, WithTwoKeysIsSlerp) {
         const Quaterniond keys[2] = {rng.rotation(), rng.rotation()};
         const KeyframeSpline<double> spline{keys, 2};
         const double u = rng.uniform(0.0, 1.0);
-        ASSERT_LT(maths_test::orientation_diff(spline.at_parameter(u), fusion::slerp(keys[0], keys[1], u)),
+        ASSERT_LT(maths_test::orientation_diff(spline.at_parameter(u),
+                                               fusion::slerp(keys[0], keys[1], u)),
                   1e-14);
     }
 }
@@ -113,7 +117,8 @@ TEST(SquadSpline, WithTwoKeysIsSlerp) {
 TEST(SquadSpline, SamplesAWholePathByTimeWithContinuousSigns) {
     Rng rng;
     const std::vector<Quaterniond> keys = random_keys(rng, 5);
-    const KeyframeSpline<double> spline{keys.data(), keys.size(), 10.0, 0.5}; // keys at 10 s, 10.5 s...
+    const KeyframeSpline<double> spline{keys.data(), keys.size(), 10.0,
+                                        0.5}; // keys at 10 s, 10.5 s...
     std::vector<Quaterniond> path(81);
     spline.sample_path(path.data(), path.size());
     EXPECT_LT(maths_test::orientation_diff(path.front(), keys.front()), 1e-15);
@@ -131,13 +136,15 @@ TEST(SquadSpline, SamplesAWholePathByTimeWithContinuousSigns) {
 
 TEST(Squad, InterpolatesItsEndsAndUsesTheInnerPointsInBetween) {
     Rng rng;
-    const Quaterniond q0 = rng.rotation(), q1 = rng.rotation(), s0 = rng.rotation(), s1 = rng.rotation();
+    const Quaterniond q0 = rng.rotation(), q1 = rng.rotation(), s0 = rng.rotation(),
+                      s1 = rng.rotation();
     EXPECT_LT(maths_test::orientation_diff(fusion::squad(q0, q1, s0, s1, 0.0), q0), 1e-300);
     EXPECT_LT(maths_test::orientation_diff(fusion::squad(q0, q1, s0, s1, 1.0), q1), 1e-15);
     // At t = 1/2: slerp(slerp(q0, q1, 1/2), slerp(s0, s1, 1/2), 1/2).
     using fusion::Path;
-    const Quaterniond expected = fusion::slerp(fusion::slerp(q0, q1, 0.5, Path::as_given),
-                                               fusion::slerp(s0, s1, 0.5, Path::as_given), 0.5, Path::as_given);
+    const Quaterniond expected =
+        fusion::slerp(fusion::slerp(q0, q1, 0.5, Path::as_given),
+                      fusion::slerp(s0, s1, 0.5, Path::as_given), 0.5, Path::as_given);
     EXPECT_LT(maths_test::orientation_diff(fusion::squad(q0, q1, s0, s1, 0.5), expected), 1e-15);
 }
 

@@ -59,8 +59,8 @@ TEST(RotationIoValidation, RejectsZeroQuaternionsZeroAxesAndNonRotationMatrices)
     EXPECT_NE(error.find("not a rotation"), std::string::npos);
     EXPECT_FALSE(rio::to_quaternion({rio::Format::matrix}, {2, 0, 0, 0, 2, 0, 0, 0, 2}, error));
     // Six printed decimals are fine.
-    EXPECT_TRUE(rio::to_quaternion({rio::Format::matrix},
-                                   {0.707107, -0.707107, 0, 0.707107, 0.707107, 0, 0, 0, 1}, error));
+    EXPECT_TRUE(rio::to_quaternion(
+        {rio::Format::matrix}, {0.707107, -0.707107, 0, 0.707107, 0.707107, 0, 0, 0, 1}, error));
 }
 
 TEST(RotationIoPrint, UsesSeventeenSignificantDigitsAndNoNegativeZero) {
@@ -78,14 +78,18 @@ TEST(RotationIoRoundTrip, EveryPairOfFormatsPreservesTheRotationThroughText) {
         for (rio::Format from : formats) {
             for (rio::Format to : formats) {
                 for (bool deg : {false, true}) {
-                    rio::Spec a{from, fusion::EulerSequence::XZX, fusion::EulerConvention::extrinsic, deg};
-                    rio::Spec b{to, fusion::EulerSequence::YXZ, fusion::EulerConvention::intrinsic, deg};
+                    rio::Spec a{from, fusion::EulerSequence::XZX,
+                                fusion::EulerConvention::extrinsic, deg};
+                    rio::Spec b{to, fusion::EulerSequence::YXZ, fusion::EulerConvention::intrinsic,
+                                deg};
                     bool gimbal = false;
                     std::string bad, error;
-                    const std::string text = rio::format_numbers(rio::from_quaternion(a, q, gimbal));
+                    const std::string text =
+                        rio::format_numbers(rio::from_quaternion(a, q, gimbal));
                     const auto in = rio::to_quaternion(a, *rio::parse_numbers(text, bad), error);
                     ASSERT_TRUE(in.has_value()) << error;
-                    const std::string out = rio::format_numbers(rio::from_quaternion(b, *in, gimbal));
+                    const std::string out =
+                        rio::format_numbers(rio::from_quaternion(b, *in, gimbal));
                     const auto back = rio::to_quaternion(b, *rio::parse_numbers(out, bad), error);
                     ASSERT_TRUE(back.has_value()) << error;
                     ASSERT_LT(fusion::angular_distance(*back, q), 1e-13)
@@ -103,13 +107,13 @@ TEST(RotationIoPrint, GivesHandCheckedValuesForNinetyDegreesAboutZ) {
     const auto m = rio::from_quaternion({rio::Format::matrix}, q, gimbal);
     EXPECT_NEAR(m[1], -1.0, 1e-15); // R(0,1) = 2(xy - wz) = -1
     EXPECT_NEAR(m[3], 1.0, 1e-15);
-    const auto e = rio::from_quaternion({rio::Format::euler, fusion::EulerSequence::ZYX,
-                                         fusion::EulerConvention::intrinsic, true},
-                                        q, gimbal);
+    const auto e = rio::from_quaternion(
+        {rio::Format::euler, fusion::EulerSequence::ZYX, fusion::EulerConvention::intrinsic, true},
+        q, gimbal);
     EXPECT_NEAR(e[0], 90.0, 1e-13);
-    const auto r = rio::from_quaternion({rio::Format::rotvec, fusion::EulerSequence::ZYX,
-                                         fusion::EulerConvention::intrinsic, true},
-                                        q, gimbal);
+    const auto r = rio::from_quaternion(
+        {rio::Format::rotvec, fusion::EulerSequence::ZYX, fusion::EulerConvention::intrinsic, true},
+        q, gimbal);
     EXPECT_NEAR(r[2], 90.0, 1e-13);
 }
 
