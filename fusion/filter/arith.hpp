@@ -86,8 +86,7 @@ struct Arith<fixed::Q<F>> {
     static constexpr Q from_settings(float v) { return Q::from_double(static_cast<double>(v)); }
 
     static FUSION_INLINE std::uint64_t square(Q v) {
-        const std::int64_t r = v.raw();
-        return static_cast<std::uint64_t>(r * r); // <= 2^62
+        return static_cast<std::uint64_t>(fixed::detail::smul64(v.raw(), v.raw())); // <= 2^62
     }
     static FUSION_INLINE std::uint64_t sq3(Q x, Q y, Q z) { return square(x) + square(y) + square(z); }
     /// Four squares of at most 2^62 each: only four saturated INT32_MIN components reach 2^64
@@ -105,14 +104,13 @@ struct Arith<fixed::Q<F>> {
     }
     /// a b + c d with one rounding (int64 accumulation: smull + smlal on the M3).
     static FUSION_INLINE Q dot2(Q a, Q b, Q c, Q d) {
-        const std::int64_t p = static_cast<std::int64_t>(a.raw()) * b.raw() +
-                               static_cast<std::int64_t>(c.raw()) * d.raw();
+        const std::int64_t p = fixed::detail::smul64(a.raw(), b.raw()) + fixed::detail::smul64(c.raw(), d.raw());
         return Q::from_raw(static_cast<std::int32_t>(fixed::detail::round_shift(p, F)));
     }
     static FUSION_INLINE Q dot3(Q a, Q b, Q c, Q d, Q e, Q f) {
-        const std::int64_t p = static_cast<std::int64_t>(a.raw()) * b.raw() +
-                               static_cast<std::int64_t>(c.raw()) * d.raw() +
-                               static_cast<std::int64_t>(e.raw()) * f.raw();
+        const std::int64_t p = fixed::detail::smul64(a.raw(), b.raw()) +
+                               fixed::detail::smul64(c.raw(), d.raw()) +
+                               fixed::detail::smul64(e.raw(), f.raw());
         return Q::from_raw(static_cast<std::int32_t>(fixed::detail::round_shift(p, F)));
     }
     /// A squared-norm threshold (value v, e.g. (2 deg/s)^2 in rad^2/s^2) in Norm2 units.
@@ -149,12 +147,12 @@ struct Arith<fixed::Q<F>> {
         constexpr std::int32_t below_one = (std::int32_t{1} << F) - 1; // saturate k below 1
         const std::uint32_t kr = static_cast<std::uint32_t>(
             k.raw() < 0 ? 0 : (k.raw() > below_one ? below_one : k.raw()));
-        return {static_cast<std::uint32_t>((std::uint64_t{n.r} * kr) >> F), n.pre};
+        return {static_cast<std::uint32_t>(fixed::detail::umul64(n.r, kr) >> F), n.pre};
     }
     static FUSION_INLINE Q apply(Q c, InvNorm inv) {
         constexpr int shift = 61 - F;
         const std::int32_t cp = static_cast<std::int32_t>(static_cast<std::uint32_t>(c.raw()) << inv.pre);
-        const std::int64_t p = static_cast<std::int64_t>(cp) * static_cast<std::int64_t>(inv.r);
+        const std::int64_t p = fixed::detail::smul64(cp, static_cast<std::int32_t>(inv.r)); // r < 2^31
         return Q::from_raw(static_cast<std::int32_t>(fixed::detail::round_shift(p, shift)));
     }
     static FUSION_INLINE bool normalize3(Q& x, Q& y, Q& z) {

@@ -10,6 +10,7 @@
 #include <cstdint>
 
 #include "fusion/fixed/inline.hpp"
+#include "fusion/fixed/mul.hpp"
 
 namespace fusion::fixed {
 
@@ -83,10 +84,10 @@ FUSION_INLINE constexpr Rsqrt inv_sqrt_u64(std::uint64_t n) {
     const std::uint32_t m31 = static_cast<std::uint32_t>(m >> 33);     // m in Q0.31
     std::uint32_t r = detail::rsqrt_table.r[(m >> 57) - 32];           // top 7 bits: 32..127
     for (int i = 0; i < 2; ++i) {
-        const std::uint32_t r2 = static_cast<std::uint32_t>((std::uint64_t{r} * r) >> 31); // Q29
-        const std::uint32_t mr2 = static_cast<std::uint32_t>((std::uint64_t{m31} * r2) >> 30); // Q30
+        const std::uint32_t r2 = static_cast<std::uint32_t>(detail::umul64(r, r) >> 31); // Q29
+        const std::uint32_t mr2 = static_cast<std::uint32_t>(detail::umul64(m31, r2) >> 30); // Q30
         const std::uint32_t t = (std::uint32_t{3} << 30) - mr2;
-        r = static_cast<std::uint32_t>((std::uint64_t{r} * t) >> 31);
+        r = static_cast<std::uint32_t>(detail::umul64(r, t) >> 31);
     }
     return {r, e / 2};
 }

@@ -13,6 +13,7 @@
 #include <cstdint>
 
 #include "fusion/fixed/inline.hpp"
+#include "fusion/fixed/mul.hpp"
 
 namespace fusion::fixed {
 
@@ -89,7 +90,7 @@ class Q {
     }
     /// Product rounded to nearest (int64 intermediate), low 32 bits kept (wraps if out of range).
     friend FUSION_INLINE constexpr Q operator*(Q a, Q b) {
-        const std::int64_t p = detail::round_shift(static_cast<std::int64_t>(a.raw_) * b.raw_, F);
+        const std::int64_t p = detail::round_shift(detail::smul64(a.raw_, b.raw_), F);
         return from_raw(static_cast<std::int32_t>(static_cast<std::uint32_t>(
             static_cast<std::uint64_t>(p) & 0xFFFFFFFFu)));
     }
@@ -107,7 +108,7 @@ class Q {
     friend constexpr Q sat_neg(Q a) { return from_raw(detail::saturate32(-static_cast<std::int64_t>(a.raw_))); }
     friend constexpr Q sat_mul(Q a, Q b) {
         return from_raw(detail::saturate32(
-            detail::round_shift(static_cast<std::int64_t>(a.raw_) * b.raw_, F)));
+            detail::round_shift(detail::smul64(a.raw_, b.raw_), F)));
     }
     /// This value limited to [-2^(B-1), 2^(B-1) - 1] raw (one SSAT instruction on ARMv7-M:
     /// GCC recognises the pattern), e.g. Q24 saturated_bits<31>() is [-64, 64).

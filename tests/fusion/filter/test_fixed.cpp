@@ -37,6 +37,26 @@ TEST(FixedQ, ExplicitSaturationClampsWhereThePlainOperatorsWrap) {
     EXPECT_EQ(clamp(Q24(-7), Q24(3)).raw(), Q24(-3).raw());
 }
 
+TEST(FixedMul, ArmV6MPartialProductsEqualTheFullProduct) {
+    using fusion::fixed::detail::smul32x32_parts;
+    using fusion::fixed::detail::umul32x32_parts;
+    const unsigned seed = 5u;
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    std::mt19937 rng(seed);
+    const std::int32_t edge[] = {0, 1, -1, INT32_MAX, INT32_MIN + 1, 65535, 65536, -65536, 1 << 30};
+    for (std::int32_t a : edge) {
+        for (std::int32_t b : edge) {
+            ASSERT_EQ(smul32x32_parts(a, b), static_cast<std::int64_t>(a) * b) << a << " * " << b;
+        }
+    }
+    for (int i = 0; i < 200000; ++i) {
+        const auto ua = static_cast<std::uint32_t>(rng()), ub = static_cast<std::uint32_t>(rng());
+        ASSERT_EQ(umul32x32_parts(ua, ub), static_cast<std::uint64_t>(ua) * ub);
+        const auto a = static_cast<std::int32_t>(ua >> 1) - (1 << 30), b = static_cast<std::int32_t>(ub >> 1) - (1 << 30);
+        ASSERT_EQ(smul32x32_parts(a, b), static_cast<std::int64_t>(a) * b);
+    }
+}
+
 TEST(FixedInvSqrt, RelativeErrorBelowTwoTimesTenToTheMinusEightOverTheWholeRange) {
     const unsigned seed = 42u;
     SCOPED_TRACE("seed " + std::to_string(seed));
