@@ -17,7 +17,9 @@ namespace {
 
 std::atomic<bool> g_stop{false};
 
-extern "C" void on_sigint(int /*signal*/) { g_stop.store(true); }
+extern "C" void on_sigint(int /*signal*/) {
+    g_stop.store(true);
+}
 
 /// SIGINT stops reading (no SA_RESTART: a blocked poll() returns at once).
 void install_sigint() {
@@ -73,7 +75,8 @@ int run(const std::vector<std::string>& args) {
         const auto v = imu_sim::cli::parse_int(*baud);
         if (!v || *v <= 0 || !imu_sim::is_supported_baud(static_cast<unsigned>(*v))) {
             return fail_usage(parser, "--baud expects a standard rate (9600, 115200, 921600, "
-                                      "...), got '" + *baud + "'");
+                                      "...), got '" +
+                                          *baud + "'");
         }
         options.baud = static_cast<unsigned>(*v);
     }

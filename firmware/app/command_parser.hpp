@@ -95,8 +95,14 @@ constexpr hal::Result<Command, CommandError> parse_command_line(const char* line
         }
         tokens[count++] = {line + start, i - start};
     }
-    Command c{CommandKind::Help, protocol::OutputMode::Text, FilterChoice::Classic, {0, 0}, 0,
-              false, fusion::EulerSequence::ZYX, fusion::EulerConvention::intrinsic};
+    Command c{CommandKind::Help,
+              protocol::OutputMode::Text,
+              FilterChoice::Classic,
+              {0, 0},
+              0,
+              false,
+              fusion::EulerSequence::ZYX,
+              fusion::EulerConvention::intrinsic};
     if (count == 0U) {
         return hal::Err{CommandError::UnknownCommand};
     }
@@ -107,8 +113,10 @@ constexpr hal::Result<Command, CommandError> parse_command_line(const char* line
     const struct {
         const char* name;
         CommandKind kind;
-    } plain[] = {{"help", CommandKind::Help}, {"?", CommandKind::Help},
-                 {"status", CommandKind::Status}, {"reset", CommandKind::Reset}};
+    } plain[] = {{"help", CommandKind::Help},
+                 {"?", CommandKind::Help},
+                 {"status", CommandKind::Status},
+                 {"reset", CommandKind::Reset}};
     for (const auto& p : plain) {
         if (detail::token_is(word, p.name)) {
             if (has_arg) {
@@ -209,7 +217,7 @@ constexpr hal::Result<Command, CommandError> parse_command_line(const char* line
 struct ParseEvent {
     enum class Kind : std::uint8_t { None, Command, Error };
     Kind kind;
-    Command command; ///< when kind == Command
+    Command command;    ///< when kind == Command
     CommandError error; ///< when kind == Error
 };
 

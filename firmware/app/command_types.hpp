@@ -27,11 +27,11 @@ enum class FilterChoice : std::uint8_t { Classic, Robust, ClassicFixed, RobustFi
 /// A parsed command; only the fields named by `kind` are meaningful (others are zero).
 struct Command {
     CommandKind kind;
-    protocol::OutputMode mode;   ///< SetMode
-    FilterChoice filter;         ///< SetFilter
-    Decimal number;              ///< SetRateHz (Hz), SetBeta
-    std::uint32_t count;         ///< SetDivider (divider), Calibrate (samples, 0 = default)
-    bool euler_enabled;          ///< SetEuler
+    protocol::OutputMode mode; ///< SetMode
+    FilterChoice filter;       ///< SetFilter
+    Decimal number;            ///< SetRateHz (Hz), SetBeta
+    std::uint32_t count;       ///< SetDivider (divider), Calibrate (samples, 0 = default)
+    bool euler_enabled;        ///< SetEuler
     /// SetEuler when enabled: any of the 12 sequences of fusion/euler.hpp, spelt as SciPy does:
     /// upper case intrinsic ("ZYX" = yaw, pitch, roll), lower case extrinsic ("xyz").
     fusion::EulerSequence euler_sequence;
@@ -42,13 +42,13 @@ enum class CommandError : std::uint8_t {
     UnknownCommand,
     MissingArgument,
     TooManyArguments,
-    InvalidNumber,       ///< not a number of the expected form
-    NumberOutOfRange,    ///< too many digits, zero rate or divider, negative gain, ...
-    UnknownMode,         ///< not text|binary
-    UnknownFilter,       ///< not classic|robust|classic-fixed|robust-fixed
-    InvalidEulerSequence,///< not off or one of the 12 sequences (all upper or all lower case)
-    LineTooLong,         ///< the line overflowed the buffer; discarded up to its newline
-    NonPrintable,        ///< a control or non-ASCII byte in the line
+    InvalidNumber,        ///< not a number of the expected form
+    NumberOutOfRange,     ///< too many digits, zero rate or divider, negative gain, ...
+    UnknownMode,          ///< not text|binary
+    UnknownFilter,        ///< not classic|robust|classic-fixed|robust-fixed
+    InvalidEulerSequence, ///< not off or one of the 12 sequences (all upper or all lower case)
+    LineTooLong,          ///< the line overflowed the buffer; discarded up to its newline
+    NonPrintable,         ///< a control or non-ASCII byte in the line
 };
 
 /// One-line reply text for an error (ASCII, no newline).

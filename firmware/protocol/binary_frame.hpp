@@ -73,8 +73,7 @@ constexpr std::size_t encode_sample_frame_to(const Sample& s, std::uint8_t* out)
 } // namespace detail
 
 /// Encodes one sample frame as it goes on the wire (COBS + delimiter). Always kSampleFrameSize.
-constexpr std::size_t encode_sample_frame(const Sample& s,
-                                          std::uint8_t (&out)[kSampleFrameSize]) {
+constexpr std::size_t encode_sample_frame(const Sample& s, std::uint8_t (&out)[kSampleFrameSize]) {
     return detail::encode_sample_frame_to(s, out);
 }
 

@@ -13,7 +13,9 @@
 namespace protocol {
 
 /// Largest COBS encoding of n bytes (without the 0x00 delimiter).
-constexpr std::size_t cobs_max_encoded_size(std::size_t n) { return n + n / 254U + 1U; }
+constexpr std::size_t cobs_max_encoded_size(std::size_t n) {
+    return n + n / 254U + 1U;
+}
 
 /// COBS-encodes `n` bytes into `out` (no delimiter). Returns the encoded length, or 0 when
 /// `capacity` < cobs_max_encoded_size(n) (nothing useful written).
@@ -55,8 +57,7 @@ enum class CobsError : std::uint8_t {
 /// Decodes one COBS frame of `n` bytes (delimiter already removed) into `out`.
 /// Returns the decoded length. An empty input is an error (Truncated): every encoding has a code.
 constexpr hal::Result<std::size_t, CobsError> cobs_decode(const std::uint8_t* in, std::size_t n,
-                                                          std::uint8_t* out,
-                                                          std::size_t capacity) {
+                                                          std::uint8_t* out, std::size_t capacity) {
     if (n == 0U) {
         return hal::Err{CobsError::Truncated};
     }

@@ -21,10 +21,10 @@ inline constexpr std::uint8_t kReservedMask = 0xC0U;
 } // namespace status
 
 struct Sample {
-    std::uint32_t sequence;     ///< +1 per output sample, wraps 2^32 -> 0
-    std::uint32_t time_us;      ///< sample time, microseconds since start, wraps after ~71.6 min
-    std::int32_t quat_q30[4];   ///< w, x, y, z in Q30 (1.0 = 2^30), each within [-2^30, 2^30]
-    std::uint8_t flags;         ///< status:: bits
+    std::uint32_t sequence;   ///< +1 per output sample, wraps 2^32 -> 0
+    std::uint32_t time_us;    ///< sample time, microseconds since start, wraps after ~71.6 min
+    std::int32_t quat_q30[4]; ///< w, x, y, z in Q30 (1.0 = 2^30), each within [-2^30, 2^30]
+    std::uint8_t flags;       ///< status:: bits
 };
 
 /// Builds a Sample from a float quaternion: each component through to_q30 (rounded, clamped to

@@ -32,8 +32,12 @@ struct EulerDeg {
 inline constexpr float kMaxEulerDeg = 360.0f;
 
 namespace detail {
-constexpr unsigned clamp_quat_decimals(unsigned d) { return d < 1U ? 1U : (d > 9U ? 9U : d); }
-constexpr unsigned clamp_euler_decimals(unsigned d) { return d > 3U ? 3U : d; }
+constexpr unsigned clamp_quat_decimals(unsigned d) {
+    return d < 1U ? 1U : (d > 9U ? 9U : d);
+}
+constexpr unsigned clamp_euler_decimals(unsigned d) {
+    return d > 3U ? 3U : d;
+}
 } // namespace detail
 
 /// Longest line encode_text_line can write with these options (CRLF included): 10-digit sequence

@@ -20,8 +20,8 @@ class Session {
             const std::function<void(const std::string&)>& on_message) {
         DecodeSinks sinks;
         sinks.sample = [&run](const DecodedSample& s) {
-            run.rows.push_back({static_cast<double>(s.time_us) / 1e6, s.q[0], s.q[1], s.q[2],
-                                s.q[3]});
+            run.rows.push_back(
+                {static_cast<double>(s.time_us) / 1e6, s.q[0], s.q[1], s.q[2], s.q[3]});
         };
         sinks.message = on_message;
         if (mode == StreamMode::binary) {
@@ -170,22 +170,20 @@ DecodeRun decode_bytes(const std::string& bytes, StreamMode mode) {
 std::string format_summary(const DecodeRun& run) {
     const DecodeStats& s = run.stats;
     char buf[512];
-    std::snprintf(buf, sizeof buf,
-                  "frames:            %llu\n"
-                  "crc errors:        %llu\n"
-                  "malformed:         %llu\n"
-                  "garbage bytes:     %llu\n"
-                  "sequence gaps:     %llu (%llu frames lost)\n"
-                  "sequence restarts: %llu\n"
-                  "messages:          %llu\n",
-                  static_cast<unsigned long long>(s.frames),
-                  static_cast<unsigned long long>(s.crc_errors),
-                  static_cast<unsigned long long>(s.malformed),
-                  static_cast<unsigned long long>(s.garbage_bytes),
-                  static_cast<unsigned long long>(s.gaps),
-                  static_cast<unsigned long long>(s.frames_lost),
-                  static_cast<unsigned long long>(s.restarts),
-                  static_cast<unsigned long long>(s.messages));
+    std::snprintf(
+        buf, sizeof buf,
+        "frames:            %llu\n"
+        "crc errors:        %llu\n"
+        "malformed:         %llu\n"
+        "garbage bytes:     %llu\n"
+        "sequence gaps:     %llu (%llu frames lost)\n"
+        "sequence restarts: %llu\n"
+        "messages:          %llu\n",
+        static_cast<unsigned long long>(s.frames), static_cast<unsigned long long>(s.crc_errors),
+        static_cast<unsigned long long>(s.malformed),
+        static_cast<unsigned long long>(s.garbage_bytes), static_cast<unsigned long long>(s.gaps),
+        static_cast<unsigned long long>(s.frames_lost), static_cast<unsigned long long>(s.restarts),
+        static_cast<unsigned long long>(s.messages));
     std::string text = buf;
     if (!s.first_problem.empty()) {
         text += "first problem:     " + s.first_problem + "\n";

@@ -15,12 +15,12 @@ namespace imu_sim::decode {
 enum class StreamMode { binary, text };
 
 struct DecodeOptions {
-    std::string input;                    ///< file path, "-" for stdin, or a terminal device
+    std::string input; ///< file path, "-" for stdin, or a terminal device
     StreamMode mode = StreamMode::binary;
-    unsigned baud = 115200;               ///< serial ports only
-    std::optional<std::uint64_t> max_frames;  ///< stop after this many valid samples
-    std::optional<double> max_seconds;        ///< stop after this much wall-clock time
-    const std::atomic<bool>* stop = nullptr;  ///< set (e.g. by SIGINT) to stop reading
+    unsigned baud = 115200;                  ///< serial ports only
+    std::optional<std::uint64_t> max_frames; ///< stop after this many valid samples
+    std::optional<double> max_seconds;       ///< stop after this much wall-clock time
+    const std::atomic<bool>* stop = nullptr; ///< set (e.g. by SIGINT) to stop reading
     /// Device messages as they arrive (may be empty).
     std::function<void(const std::string&)> on_message;
 };
@@ -29,8 +29,8 @@ struct DecodeRun {
     std::vector<EstimateRow> rows; ///< t_s (unwrapped time / 1e6), q
     DecodeStats stats;
     bool serial = false;
-    std::string stop_reason;       ///< "end of file", "--count reached", "interrupted", ...
-    std::string error;             ///< non-empty: the input could not be read at all
+    std::string stop_reason; ///< "end of file", "--count reached", "interrupted", ...
+    std::string error;       ///< non-empty: the input could not be read at all
 };
 
 DecodeRun run_decode(const DecodeOptions& options);

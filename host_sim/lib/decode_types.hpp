@@ -11,8 +11,8 @@ namespace imu_sim::decode {
 
 struct DecodedSample {
     std::uint32_t sequence;
-    std::uint64_t time_us;     ///< the wire's 32-bit time, unwrapped across 2^32 wraps
-    std::array<double, 4> q;   ///< w, x, y, z as sent (Q30 / 2^30 or the text's decimals)
+    std::uint64_t time_us;   ///< the wire's 32-bit time, unwrapped across 2^32 wraps
+    std::array<double, 4> q; ///< w, x, y, z as sent (Q30 / 2^30 or the text's decimals)
     std::uint8_t flags;
 };
 

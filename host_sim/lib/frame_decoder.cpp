@@ -37,7 +37,9 @@ void BinaryFrameDecoder::feed(const std::uint8_t* data, std::size_t n) {
     }
 }
 
-void BinaryFrameDecoder::finish() { segment_done(true); }
+void BinaryFrameDecoder::finish() {
+    segment_done(true);
+}
 
 void BinaryFrameDecoder::segment_done(bool lenient) {
     const std::size_t n = segment_bytes_;

@@ -38,7 +38,7 @@ class BinaryFrameDecoder {
     std::size_t segment_bytes_ = 0; ///< bytes in this segment (segment_ keeps at most a bound)
     std::uint64_t offset_ = 0;      ///< bytes fed so far
     std::uint64_t segment_start_ = 0;
-    bool synced_ = false;           ///< a 0x00 has been seen
+    bool synced_ = false; ///< a 0x00 has been seen
 };
 
 } // namespace imu_sim::decode

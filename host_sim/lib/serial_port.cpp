@@ -34,7 +34,9 @@ std::optional<speed_t> baud_constant(unsigned baud) {
     return std::nullopt;
 }
 
-std::string errno_text() { return std::strerror(errno); }
+std::string errno_text() {
+    return std::strerror(errno);
+}
 
 } // namespace
 
@@ -55,7 +57,9 @@ bool is_serial_path(const std::string& path) {
     return tty;
 }
 
-bool is_supported_baud(unsigned baud) { return baud_constant(baud).has_value(); }
+bool is_supported_baud(unsigned baud) {
+    return baud_constant(baud).has_value();
+}
 
 std::optional<SerialPort> SerialPort::open(const std::string& path, unsigned baud,
                                            std::string& error) {
@@ -75,11 +79,11 @@ std::optional<SerialPort> SerialPort::open(const std::string& path, unsigned bau
         error = path + ": not a terminal device: " + errno_text();
         return std::nullopt;
     }
-    ::cfmakeraw(&tio);                  // no echo, no canonical mode, 8 bits, no parity
-    tio.c_cflag |= CLOCAL | CREAD;      // ignore modem lines, enable the receiver
+    ::cfmakeraw(&tio);             // no echo, no canonical mode, 8 bits, no parity
+    tio.c_cflag |= CLOCAL | CREAD; // ignore modem lines, enable the receiver
     tio.c_cflag &= ~static_cast<tcflag_t>(CSTOPB | CRTSCTS); // 1 stop bit, no flow control
     tio.c_iflag &= ~static_cast<tcflag_t>(IXON | IXOFF | IXANY);
-    tio.c_cc[VMIN] = 0;                 // read() returns what is there; poll() does the waiting
+    tio.c_cc[VMIN] = 0; // read() returns what is there; poll() does the waiting
     tio.c_cc[VTIME] = 0;
     if (::cfsetispeed(&tio, *speed) != 0 || ::cfsetospeed(&tio, *speed) != 0 ||
         ::tcsetattr(fd, TCSANOW, &tio) != 0) {
@@ -90,7 +94,9 @@ std::optional<SerialPort> SerialPort::open(const std::string& path, unsigned bau
     return port;
 }
 
-SerialPort::SerialPort(SerialPort&& other) noexcept : fd_{other.fd_} { other.fd_ = -1; }
+SerialPort::SerialPort(SerialPort&& other) noexcept : fd_{other.fd_} {
+    other.fd_ = -1;
+}
 
 SerialPort& SerialPort::operator=(SerialPort&& other) noexcept {
     if (this != &other) {

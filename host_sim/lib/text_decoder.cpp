@@ -10,8 +10,8 @@ namespace {
 
 /// Splits on commas into at most N fields; false when there are more.
 template <std::size_t N>
-bool split_fields(std::string_view line, std::array<std::string_view, N> &fields,
-                  std::size_t &count) {
+bool split_fields(std::string_view line, std::array<std::string_view, N>& fields,
+                  std::size_t& count) {
     count = 0;
     std::size_t start = 0;
     while (true) {
@@ -28,7 +28,7 @@ bool split_fields(std::string_view line, std::array<std::string_view, N> &fields
     }
 }
 
-bool parse_u32(std::string_view s, std::uint32_t max, std::uint32_t &out) {
+bool parse_u32(std::string_view s, std::uint32_t max, std::uint32_t& out) {
     if (s.empty() || s.size() > 10) {
         return false;
     }
@@ -115,7 +115,9 @@ void TextLineDecoder::feed(const std::uint8_t* data, std::size_t n) {
     }
 }
 
-void TextLineDecoder::finish() { line_done(true); }
+void TextLineDecoder::finish() {
+    line_done(true);
+}
 
 const char* TextLineDecoder::parse(DecodedSample& out, std::uint32_t& time_us) const {
     for (char c : line_) {

@@ -141,9 +141,9 @@ TEST(CommandParser, ParsesEulerSequencesWithCaseChoosingTheConvention) {
     // Every one of the 12 sequences, by its own name.
     for (int k = 0; k < fusion::euler_sequence_count; ++k) {
         const auto seq = static_cast<fusion::EulerSequence>(k);
-        EXPECT_EQ(command(std::string("euler ") + fusion::euler_sequence_name(seq) + "\n")
-                      .euler_sequence,
-                  seq);
+        EXPECT_EQ(
+            command(std::string("euler ") + fusion::euler_sequence_name(seq) + "\n").euler_sequence,
+            seq);
     }
     EXPECT_EQ(error("euler Zyx\n"), CommandError::InvalidEulerSequence); // mixed case
     EXPECT_EQ(error("euler zzx\n"), CommandError::InvalidEulerSequence);

@@ -84,7 +84,9 @@ TEST(Cobs, DecodesTheWikipediaExamplesExactly) {
     }
 }
 
-TEST(Cobs, EncodesTheEmptyInputAsOneCodeByte) { EXPECT_EQ(encode({}), Bytes{0x01}); }
+TEST(Cobs, EncodesTheEmptyInputAsOneCodeByte) {
+    EXPECT_EQ(encode({}), Bytes{0x01});
+}
 
 TEST(Cobs, RoundTripsRandomDataAcrossBlockBoundariesWithinTheOverheadBound) {
     const unsigned seed = 99U;

@@ -124,8 +124,8 @@ TEST(FormatIntegers, KeepTheirBehaviour) {
 namespace {
 
 TEST(Div10ShiftAdd, MatchesIntegerDivisionAtEdgesAndOnASweep) {
-    for (std::uint32_t n : {0U, 1U, 9U, 10U, 11U, 99U, 100U, 0x7FFFFFFFU, 0x80000000U,
-                            4294967289U, 4294967290U, 4294967295U}) {
+    for (std::uint32_t n : {0U, 1U, 9U, 10U, 11U, 99U, 100U, 0x7FFFFFFFU, 0x80000000U, 4294967289U,
+                            4294967290U, 4294967295U}) {
         EXPECT_EQ(protocol::div10_shift_add(n), n / 10U) << n;
     }
     // Every value below 2^22, then a stride through the rest (the whole 2^32 range was checked

@@ -24,11 +24,11 @@ TEST(ToQ30, ScalesExactPowersOfTwo) {
 }
 
 TEST(ToQ30, RoundsHalfAwayFromZeroAtTheLastBit) {
-    EXPECT_EQ(to_q30(0x1p-31f).value, 1);    // 0.5 LSB -> 1
-    EXPECT_EQ(to_q30(-0x1p-31f).value, -1);  // -0.5 LSB -> -1
-    EXPECT_EQ(to_q30(0x1p-32f).value, 0);    // 0.25 LSB -> 0
-    EXPECT_EQ(to_q30(0x3p-32f).value, 1);    // 0.75 LSB -> 1
-    EXPECT_EQ(to_q30(0x5p-31f).value, 3);    // 2.5 LSB -> 3 (away from zero, not to even)
+    EXPECT_EQ(to_q30(0x1p-31f).value, 1);   // 0.5 LSB -> 1
+    EXPECT_EQ(to_q30(-0x1p-31f).value, -1); // -0.5 LSB -> -1
+    EXPECT_EQ(to_q30(0x1p-32f).value, 0);   // 0.25 LSB -> 0
+    EXPECT_EQ(to_q30(0x3p-32f).value, 1);   // 0.75 LSB -> 1
+    EXPECT_EQ(to_q30(0x5p-31f).value, 3);   // 2.5 LSB -> 3 (away from zero, not to even)
     EXPECT_EQ(to_q30(-0x5p-31f).value, -3);
     // 0.1f = 13421773 * 2^-27 exactly, so 0.1f * 2^30 = 107374184 exactly.
     EXPECT_EQ(to_q30(0.1f).value, 107374184);
@@ -69,8 +69,8 @@ TEST(MakeSample, ConvertsEachComponentAndAddsTheOutOfRangeFlag) {
     EXPECT_EQ(s.quat_q30[2], 1 << 28);
     EXPECT_EQ(s.quat_q30[3], 0);
     EXPECT_EQ(s.flags, protocol::status::kStartup);
-    const auto bad = protocol::make_sample(7, 70, std::numeric_limits<float>::quiet_NaN(), 0.0f,
-                                           0.0f, 0.0f, 0);
+    const auto bad =
+        protocol::make_sample(7, 70, std::numeric_limits<float>::quiet_NaN(), 0.0f, 0.0f, 0.0f, 0);
     EXPECT_EQ(bad.flags, protocol::status::kQuatOutOfRange);
 }
 

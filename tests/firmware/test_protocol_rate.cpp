@@ -26,8 +26,8 @@ struct Row {
 
 TEST(MaxFramesPerSecond, MatchesTheTableInTheProtocolDocument) {
     const Row table[] = {
-        {9600, 32, 13, 10},        {57600, 192, 81, 60},      {115200, 384, 162, 121},
-        {230400, 768, 324, 242},   {460800, 1536, 649, 485},  {921600, 3072, 1298, 970},
+        {9600, 32, 13, 10},      {57600, 192, 81, 60},     {115200, 384, 162, 121},
+        {230400, 768, 324, 242}, {460800, 1536, 649, 485}, {921600, 3072, 1298, 970},
     };
     for (const Row& r : table) {
         EXPECT_EQ(protocol::max_frames_per_second(r.baud, 30), r.binary) << r.baud;
@@ -39,12 +39,12 @@ TEST(MaxFramesPerSecond, MatchesTheTableInTheProtocolDocument) {
 TEST(MinDivider, IsTheSmallestDividerWhoseOutputFitsTheLink) {
     // 1 kHz samples, binary at 115200: 1000 frames/s need 300 kbit/s; 1000/3 = 333 <= 384.
     EXPECT_EQ(protocol::min_divider(1000, 115200, 30), 3U);
-    EXPECT_EQ(protocol::min_divider(1000, 921600, 30), 1U);   // 3072 >= 1000
-    EXPECT_EQ(protocol::min_divider(10000, 9600, 30), 4U);    // 100 Hz -> 25 Hz <= 32
-    EXPECT_EQ(protocol::min_divider(1000, 9600, 71), 74U);    // 13.5 >= 1000/74, 1000/73 > 13.52
-    EXPECT_EQ(protocol::min_divider(2500, 115200, 30), 2U);   // 400 Hz -> 200 <= 384
-    // Exactly at capacity: 384 frames/s at 115200 fit with no headroom; period 1e6/384 us.
-    EXPECT_EQ(protocol::min_divider(3125, 115200, 36), 1U);   // 320 Hz * 360 bit = 115200
+    EXPECT_EQ(protocol::min_divider(1000, 921600, 30), 1U); // 3072 >= 1000
+    EXPECT_EQ(protocol::min_divider(10000, 9600, 30), 4U);  // 100 Hz -> 25 Hz <= 32
+    EXPECT_EQ(protocol::min_divider(1000, 9600, 71), 74U);  // 13.5 >= 1000/74, 1000/73 > 13.52
+    EXPECT_EQ(protocol::min_divider(2500, 115200, 30), 2U); // 400 Hz -> 200 <= 384
+    // Exactly at capacity: 36-byte frames at 320 Hz (3125 us) need 115200 bit/s; 1 us less fails.
+    EXPECT_EQ(protocol::min_divider(3125, 115200, 36), 1U); // 320 Hz * 360 bit = 115200
     EXPECT_EQ(protocol::min_divider(3124, 115200, 36), 2U);
 }
 
@@ -55,11 +55,11 @@ TEST(MinDivider, SurvivesZeroInputsWithoutDividingByZero) {
 }
 
 TEST(DividerForRate, RoundsToTheNearestDivider) {
-    EXPECT_EQ(protocol::divider_for_rate(1000, 50000), 20U);   // 1 kHz -> 50 Hz
-    EXPECT_EQ(protocol::divider_for_rate(1000, 300000), 3U);   // 3.33 -> 3
-    EXPECT_EQ(protocol::divider_for_rate(1000, 400000), 3U);   // 2.5 -> 3 (half up)
-    EXPECT_EQ(protocol::divider_for_rate(1000, 5000000), 1U);  // faster than the samples
-    EXPECT_EQ(protocol::divider_for_rate(10000, 12500), 8U);   // 100 Hz -> 12.5 Hz
+    EXPECT_EQ(protocol::divider_for_rate(1000, 50000), 20U);  // 1 kHz -> 50 Hz
+    EXPECT_EQ(protocol::divider_for_rate(1000, 300000), 3U);  // 3.33 -> 3
+    EXPECT_EQ(protocol::divider_for_rate(1000, 400000), 3U);  // 2.5 -> 3 (half up)
+    EXPECT_EQ(protocol::divider_for_rate(1000, 5000000), 1U); // faster than the samples
+    EXPECT_EQ(protocol::divider_for_rate(10000, 12500), 8U);  // 100 Hz -> 12.5 Hz
 }
 
 TEST(ChooseDivider, RaisesARequestTheLinkCannotCarry) {

@@ -48,12 +48,12 @@ TEST(TextLine, WritesNanForAnglesThatAreNotFiniteOrBeyond360) {
 }
 
 TEST(TextLine, NeverExceedsTheStatedMaximumLength) {
-    const protocol::Sample worst{0xFFFFFFFFU, 0xFFFFFFFFU,
-                                 {std::numeric_limits<std::int32_t>::min(),
-                                  std::numeric_limits<std::int32_t>::min(),
-                                  std::numeric_limits<std::int32_t>::min(),
-                                  std::numeric_limits<std::int32_t>::min()},
-                                 0xFF};
+    const protocol::Sample worst{
+        0xFFFFFFFFU,
+        0xFFFFFFFFU,
+        {std::numeric_limits<std::int32_t>::min(), std::numeric_limits<std::int32_t>::min(),
+         std::numeric_limits<std::int32_t>::min(), std::numeric_limits<std::int32_t>::min()},
+        0xFF};
     const protocol::EulerDeg e{-360.0f, -359.999f, -123.456f};
     for (std::uint8_t qd = 0; qd <= 12; ++qd) {
         for (std::uint8_t ed = 0; ed <= 5; ++ed) {

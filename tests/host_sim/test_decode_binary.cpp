@@ -26,8 +26,8 @@ Collected decode(const std::string& bytes, std::size_t chunk = 0) {
 }
 
 TEST(BinaryDecoder, DecodesTheGoldenStreamWithTheDocumentedCounts) {
-    const auto run = imu_sim::decode::decode_bytes(decode_test::golden("stream_binary.bin"),
-                                                   StreamMode::binary);
+    const auto run =
+        imu_sim::decode::decode_bytes(decode_test::golden("stream_binary.bin"), StreamMode::binary);
     EXPECT_EQ(run.stats.frames, 8U);
     EXPECT_EQ(run.stats.crc_errors, 1U);
     EXPECT_EQ(run.stats.malformed, 1U);
@@ -41,7 +41,7 @@ TEST(BinaryDecoder, DecodesTheGoldenStreamWithTheDocumentedCounts) {
     ASSERT_EQ(run.rows.size(), expected.size());
     for (std::size_t i = 0; i < expected.size(); ++i) {
         EXPECT_NEAR(run.rows[i].t_s, expected[i].t_s, 5e-7) << i; // %.6f in the file
-        EXPECT_DOUBLE_EQ(run.rows[i].qw, expected[i].qw) << i;     // %.17g round-trips
+        EXPECT_DOUBLE_EQ(run.rows[i].qw, expected[i].qw) << i;    // %.17g round-trips
         EXPECT_DOUBLE_EQ(run.rows[i].qz, expected[i].qz) << i;
         EXPECT_DOUBLE_EQ(run.rows[i].qx, expected[i].qx) << i;
     }
@@ -77,7 +77,9 @@ TEST(BinaryDecoder, RoundTripsFirmwareFramesExactly) {
     std::string bytes;
     const std::uint32_t first = any(rng);
     for (std::uint32_t k = 0; k < 500; ++k) {
-        sent.push_back({first + k, any(rng), {q(rng), q(rng), q(rng), q(rng)},
+        sent.push_back({first + k,
+                        any(rng),
+                        {q(rng), q(rng), q(rng), q(rng)},
                         static_cast<std::uint8_t>(any(rng) & 0x3FU)});
         bytes += binary_frame(sent.back());
     }
@@ -186,7 +188,7 @@ TEST(BinaryDecoder, CountsWellFormedButInvalidFramesAsMalformed) {
     EXPECT_EQ(c.samples.size(), 2U);
     EXPECT_EQ(c.stats.malformed, 4U); // version, type, length, too short
     EXPECT_EQ(c.stats.crc_errors, 0U);
-    EXPECT_EQ(c.stats.restarts, 1U);  // the same frame twice
+    EXPECT_EQ(c.stats.restarts, 1U); // the same frame twice
 }
 
 TEST(BinaryDecoder, DeliversMessageFrames) {
@@ -219,10 +221,6 @@ TEST(BinaryDecoder, TreatsTheLeadingAndTrailingPartialFramesAsGarbageNotErrors) 
     EXPECT_EQ(decode(f + g.substr(0, g.size() - 1)).samples.size(), 2U);
 }
 
-} // namespace
-
-namespace {
-
 TEST(BinaryDecoder, SurvivesRandomBytesInAnyChunking) {
     const unsigned seed = 8086U;
     SCOPED_TRACE("seed " + std::to_string(seed));
@@ -234,7 +232,10 @@ TEST(BinaryDecoder, SurvivesRandomBytesInAnyChunking) {
         for (auto& c : junk) {
             c = static_cast<char>(byte(rng));
         }
-        const Collected c = decode(good + junk + good, 1 + static_cast<std::size_t>(round % 31));
+        std::string stream = good;
+        stream += junk;
+        stream += good;
+        const Collected c = decode(stream, 1 + static_cast<std::size_t>(round % 31));
         ASSERT_EQ(c.samples.size(), 2U) << "round " << round;
         ASSERT_LE(c.stats.garbage_bytes, junk.size());
     }

@@ -2,7 +2,7 @@
 // Helpers shared by the decoder tests: golden files, frames built with the firmware encoder.
 #include <algorithm>
 #include <cstdint>
-#include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <iterator>
 #include <string>
@@ -70,10 +70,15 @@ inline std::vector<imu_sim::EstimateRow> parse_expected_csv(const std::string& t
     std::size_t pos = text.find('\n') + 1;
     while (pos < text.size()) {
         const std::size_t end = text.find('\n', pos);
-        imu_sim::EstimateRow r{};
-        std::sscanf(text.substr(pos, end - pos).c_str(), "%lf,%lf,%lf,%lf,%lf", &r.t_s, &r.qw,
-                    &r.qx, &r.qy, &r.qz);
-        rows.push_back(r);
+        const std::string line = text.substr(pos, end - pos);
+        double v[5] = {};
+        const char* p = line.c_str();
+        for (double& x : v) {
+            char* next = nullptr;
+            x = std::strtod(p, &next);
+            p = *next == ',' ? next + 1 : next;
+        }
+        rows.push_back({v[0], v[1], v[2], v[3], v[4]});
         pos = end + 1;
     }
     return rows;

@@ -25,6 +25,14 @@ Collected decode(const std::string& bytes, std::size_t chunk = 0) {
 
 const std::string kGood = "5,50000,1.0000000,0.0000000,0.0000000,0.0000000,0\r\n";
 
+/// kGood, then `middle`, then kGood again.
+std::string between_good(const std::string& middle) {
+    std::string s = kGood;
+    s += middle;
+    s += kGood;
+    return s;
+}
+
 TEST(TextDecoder, DecodesTheGoldenStreamWithTheDocumentedCounts) {
     const auto run =
         imu_sim::decode::decode_bytes(decode_test::golden("stream_text.txt"), StreamMode::text);
@@ -56,7 +64,9 @@ TEST(TextDecoder, RoundTripsFirmwareLinesWithAndWithoutEulerAngles) {
     std::string bytes;
     const std::uint32_t first = any(rng);
     for (std::uint32_t k = 0; k < 400; ++k) {
-        sent.push_back({first + k, any(rng), {q(rng), q(rng), q(rng), q(rng)},
+        sent.push_back({first + k,
+                        any(rng),
+                        {q(rng), q(rng), q(rng), q(rng)},
                         static_cast<std::uint8_t>(any(rng) & 0xFFU)});
         const protocol::EulerDeg e{angle(rng), angle(rng), std::numeric_limits<float>::quiet_NaN()};
         bytes += decode_test::text_line(sent.back(), k % 2 == 0 ? &e : nullptr);
@@ -83,20 +93,21 @@ TEST(TextDecoder, AcceptsLfOnlyLinesAndIgnoresEmptyLines) {
 
 TEST(TextDecoder, RejectsEachKindOfBrokenLine) {
     const std::vector<std::string> broken = {
-        "5,50000,1.0000000,0.0000000,0.0000000,0\r\n",                  // 6 fields
-        "5,50000,1.0000000,0.0000000,0.0000000,0.0000000,1,2,0\r\n",    // 9 fields
-        "5x,50000,1.0000000,0.0000000,0.0000000,0.0000000,0\r\n",       // sequence
-        "5,-50000,1.0000000,0.0000000,0.0000000,0.0000000,0\r\n",       // time
-        "5,4294967296,1.0000000,0.0000000,0.0000000,0.0000000,0\r\n",   // time > 2^32 - 1
-        "5,50000,1.0000000,0.000000,0.0000000,0.0000000,0\r\n",         // dropped digit
-        "5,50000,1,0.0000000,0.0000000,0.0000000,0\r\n",                // no decimals
-        "5,50000,1.0000000,0.0000000,0.0000000,0.0000000,256\r\n",      // flags > 255
-        "5,50000,1.0000000,0.0000000,0.0000000,0.0000000,1,2,x,0\r\n",  // Euler angle
-        "5,50000,1.0000000,0.0000000,0.00\x01" "0000,0.0000000,0\r\n",  // control byte
-        std::string(300, '1') + "\r\n",                                // too long
+        "5,50000,1.0000000,0.0000000,0.0000000,0\r\n",                 // 6 fields
+        "5,50000,1.0000000,0.0000000,0.0000000,0.0000000,1,2,0\r\n",   // 9 fields
+        "5x,50000,1.0000000,0.0000000,0.0000000,0.0000000,0\r\n",      // sequence
+        "5,-50000,1.0000000,0.0000000,0.0000000,0.0000000,0\r\n",      // time
+        "5,4294967296,1.0000000,0.0000000,0.0000000,0.0000000,0\r\n",  // time > 2^32 - 1
+        "5,50000,1.0000000,0.000000,0.0000000,0.0000000,0\r\n",        // dropped digit
+        "5,50000,1,0.0000000,0.0000000,0.0000000,0\r\n",               // no decimals
+        "5,50000,1.0000000,0.0000000,0.0000000,0.0000000,256\r\n",     // flags > 255
+        "5,50000,1.0000000,0.0000000,0.0000000,0.0000000,1,2,x,0\r\n", // Euler angle
+        // a control byte inside a component:
+        std::string("5,50000,1.0000000,0.0000000,0.00") + '\x01' + "0000,0.0000000,0\r\n",
+        std::string(300, '1') + "\r\n", // too long
     };
     for (const auto& line : broken) {
-        const Collected c = decode(kGood + line + kGood);
+        const Collected c = decode(between_good(line));
         EXPECT_EQ(c.samples.size(), 2U) << line;
         EXPECT_EQ(c.stats.malformed, 1U) << line;
         EXPECT_EQ(c.stats.garbage_bytes, line.size() - 2U) << line;
@@ -119,10 +130,6 @@ TEST(TextDecoder, TreatsALeadingPartialLineAsGarbageOnly) {
     EXPECT_EQ(c.stats.garbage_bytes, 9U + 12U);
 }
 
-} // namespace
-
-namespace {
-
 TEST(TextDecoder, SurvivesRandomBytesAndRecoversAtTheNextLine) {
     const unsigned seed = 5150U;
     SCOPED_TRACE("seed " + std::to_string(seed));
@@ -133,7 +140,8 @@ TEST(TextDecoder, SurvivesRandomBytesAndRecoversAtTheNextLine) {
         for (auto& c : junk) {
             c = static_cast<char>(byte(rng));
         }
-        const Collected c = decode(kGood + junk + "\n" + kGood, 1 + static_cast<std::size_t>(round % 17));
+        const Collected c =
+            decode(between_good(junk + "\n"), 1 + static_cast<std::size_t>(round % 17));
         ASSERT_GE(c.samples.size(), 2U) << "round " << round; // junk may hold valid lines too
         ASSERT_EQ(c.samples.back().sequence, 5U);
     }
