@@ -19,6 +19,7 @@ TEST(QuaternionProduct, MatchesEigenHamiltonProduct) {
         const Quaterniond a = rng.rotation(), b = rng.rotation();
         const Eigen::Quaterniond e = to_eigen(a) * to_eigen(b);
         const Quaterniond c = a * b;
+        ASSERT_NEAR(c.norm(), 1.0, 1e-15) << "unit times unit stays unit";
         ASSERT_NEAR(c.w, e.w(), kTol);
         ASSERT_NEAR(c.x, e.x(), kTol);
         ASSERT_NEAR(c.y, e.y(), kTol);
