@@ -27,11 +27,19 @@ struct DeviceInfo {
     Family family = Family::Unknown;
 };
 
-/// One delivered sample: raw values after the axis remap, SI values, time of the read.
+/// One delivered sample: raw values after the axis remap, the ranges they were read at, and
+/// the time of the read. SI values are computed on request (si()), so a fixed-point build that
+/// never asks links no floating-point code.
 struct Sample {
     RawSample raw;
-    ScaledSample si;
     std::uint64_t t_us;
+    AccelRange accel_range = AccelRange::G2;
+    GyroRange gyro_range = GyroRange::Dps250;
+    bool mpu6500 = false; ///< the 6500 family's temperature formula
+
+    [[nodiscard]] constexpr ScaledSample si() const {
+        return to_si(raw, accel_range, gyro_range, mpu6500);
+    }
 };
 
 /// Die temperature limits for plausibility, as raw MPU-6050 codes: -40..+85 degC operating range
@@ -161,13 +169,11 @@ template <class Bus, class Clock> class Mpu6050 {
         return checked.value();
     }
 
-    /// Turns a raw chip-frame sample into a delivered one (remap, SI, time stamp).
+    /// Turns a raw chip-frame sample into a delivered one (remap, ranges, time stamp).
     [[nodiscard]] Sample deliver(const RawSample& chip) const {
         const RawSample board = config_.remap.apply(chip);
-        return Sample{board,
-                      to_si(board, config_.accel_range, config_.gyro_range,
-                            device_.family == Family::Mpu6500),
-                      clock_.now_us()};
+        return Sample{board, clock_.now_us(), config_.accel_range, config_.gyro_range,
+                      device_.family == Family::Mpu6500};
     }
 
     /// Decodes a sample block and applies the plausibility checks (counted in health()).

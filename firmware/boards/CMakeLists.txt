@@ -6,10 +6,12 @@ set(FIRMWARE_BOARD "" CACHE STRING
 set(FIRMWARE_LINKER_COMMON_DIR ${CMAKE_CURRENT_SOURCE_DIR}/common)
 
 if(FIRMWARE_BOARD STREQUAL "stm32f411_blackpill")
+    set(board_definition FIRMWARE_BOARD_STM32F411)
     set(board_ld stm32f411ce.ld)
     set(board_hal hal_stm32f4)
     set(board_openocd stm32f4x.cfg)
 elseif(FIRMWARE_BOARD STREQUAL "stm32f103_bluepill")
+    set(board_definition FIRMWARE_BOARD_STM32F103)
     set(board_ld stm32f103c8.ld)
     set(board_hal hal_stm32f1)
     set(board_openocd stm32f1x.cfg)
@@ -50,10 +52,18 @@ target_include_directories(board_support PUBLIC ${PROJECT_SOURCE_DIR})
 set(board_linker_script ${CMAKE_CURRENT_SOURCE_DIR}/${FIRMWARE_BOARD}/${board_ld})
 set(app_dir ${PROJECT_SOURCE_DIR}/firmware/app)
 
+# imu-fw: the product image. On the real boards the application over I2C1; on the QEMU boards
+# (no I2C model) the boot self-test, and replay-fw below runs the application on a trace.
+if(board_qemu_machine)
+    set(main_source ${app_dir}/boot_main.cpp)
+else()
+    set(main_source ${app_dir}/board_main.cpp)
+endif()
 add_firmware_image(imu-fw LINKER_SCRIPT ${board_linker_script} ${no_soft_float}
-    SOURCES ${app_dir}/boot_main.cpp
+    SOURCES ${main_source}
     LIBS board_support firmware_app)
-target_compile_definitions(imu-fw PRIVATE FIRMWARE_VERSION="${PROJECT_VERSION}")
+target_compile_definitions(imu-fw PRIVATE FIRMWARE_VERSION="${PROJECT_VERSION}"
+                                          ${filter_definitions} ${board_definition})
 
 if(board_qemu_machine)
     find_program(QEMU_SYSTEM_ARM qemu-system-arm REQUIRED)

@@ -2,13 +2,13 @@
 // I2C1 master of the STM32F103 "Blue Pill" (RM0008 §26; I2C1 at 0x40005400, SCL PB6, SDA PB7,
 // alternate function open drain, no remap), 100 or 400 kHz, polled, every wait bounded, with the
 // reference manual's 1- and 2-byte read sequences for the F1 errata (ES096 §2.13). Implements
-// hal/i2c.hpp; the event sequences live in hal/stm32f1/i2c_v1.hpp.
+// hal/i2c.hpp; the event sequences live in hal/stm32/i2c_v1.hpp.
 #include <cstddef>
 #include <cstdint>
 
 #include "hal/cortex_m/systick.hpp"
 #include "hal/i2c.hpp"
-#include "hal/stm32f1/i2c_v1.hpp"
+#include "hal/stm32/i2c_v1.hpp"
 
 namespace hal::stm32f1 {
 

@@ -1,13 +1,13 @@
 #pragma once
 // I2C1 master of the STM32F411 "Black Pill" (RM0383 §18; I2C1 at 0x40005400, SCL/SDA on PB6/PB7
 // or PB8/PB9, AF4, open drain), 100 or 400 kHz, polled, every wait bounded. Implements
-// hal/i2c.hpp; the event sequences live in hal/stm32f1/i2c_v1.hpp (same peripheral).
+// hal/i2c.hpp; the event sequences live in hal/stm32/i2c_v1.hpp (same peripheral).
 #include <cstddef>
 #include <cstdint>
 
 #include "hal/cortex_m/systick.hpp"
 #include "hal/i2c.hpp"
-#include "hal/stm32f1/i2c_v1.hpp"
+#include "hal/stm32/i2c_v1.hpp"
 
 namespace hal::stm32f4 {
 

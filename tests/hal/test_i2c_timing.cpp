@@ -1,7 +1,7 @@
 // STM32 I2C v1 timing registers (RM0008 §26.6.8-9, RM0383 §18.6.8-9) for the two boards.
 #include <gtest/gtest.h>
 
-#include "hal/stm32f1/i2c_v1_timing.hpp"
+#include "hal/stm32/i2c_v1_timing.hpp"
 
 namespace {
 

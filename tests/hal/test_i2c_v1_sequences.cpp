@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "hal/host/sim_clock.hpp"
-#include "hal/stm32f1/i2c_v1.hpp"
+#include "hal/stm32/i2c_v1.hpp"
 
 namespace {
 

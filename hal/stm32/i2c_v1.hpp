@@ -18,7 +18,7 @@
 #include "hal/cortex_m/mmio.hpp"
 #include "hal/cortex_m/scb.hpp"
 #include "hal/i2c.hpp"
-#include "hal/stm32f1/i2c_v1_timing.hpp"
+#include "hal/stm32/i2c_v1_timing.hpp"
 
 namespace hal::stm32::i2c_v1 {
 

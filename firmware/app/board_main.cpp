@@ -1,0 +1,87 @@
+// The application on a real board: banner, I2C1 and the MPU-6050 brought up, then the
+// timer-paced sample loop with UART commands between samples. Text output by default, so a
+// serial terminal shows it at once (`mode binary` switches to framed packets).
+#include <cstdint>
+#include <new> // placement new only: the application lives in static storage
+
+#include "firmware/app/application.hpp"
+#include "firmware/app/console_text.hpp"
+#include "firmware/boards/board.hpp"
+
+#if defined(FIRMWARE_BOARD_STM32F411)
+#include "hal/stm32f4/i2c.hpp"
+using I2cBus = hal::stm32f4::I2c1;
+#elif defined(FIRMWARE_BOARD_STM32F103)
+#include "hal/stm32f1/i2c.hpp"
+using I2cBus = hal::stm32f1::I2c1;
+#else
+#error "board_main.cpp is for the real boards (FIRMWARE_BOARD_STM32F411 or _STM32F103)"
+#endif
+
+#if defined(FIRMWARE_FILTER_FLOAT)
+using Filters = app::FloatFilters;
+#else
+using Filters = app::FixedFilters;
+#endif
+
+#ifndef FIRMWARE_VERSION
+#error "FIRMWARE_VERSION must be defined by the build"
+#endif
+
+namespace {
+using Clock = hal::cortex_m::SysTickClock;
+using App = app::Application<I2cBus, Clock, hal::stm32::Usart, Filters>;
+
+constexpr std::uint32_t kI2cHz = 400'000;
+alignas(I2cBus) unsigned char g_i2c_storage[sizeof(I2cBus)];
+alignas(App) unsigned char g_app_storage[sizeof(App)];
+
+void banner() {
+    auto& out = board::console();
+    const auto& tree = board::clock_tree();
+    app::put(out, "\r\n# mpu6050-attitude " FIRMWARE_VERSION " on ");
+    app::put(out, board::identity().board);
+    app::put(out, " (");
+    app::put(out, board::identity().core);
+    app::put(out, ", ");
+    app::put_u64(out, tree.sysclk_hz);
+    app::put(out, " Hz)\r\n");
+    if (tree.fault != hal::stm32::ClockFault::None) {
+        app::put(out, "# clock fault: ");
+        app::put(out, hal::stm32::to_string(tree.fault));
+        app::put(out, ", running on the internal oscillator\r\n");
+    }
+}
+} // namespace
+
+int app_main() {
+    board::init();
+    banner();
+    auto& clock = board::clock();
+    I2cBus* i2c = new (g_i2c_storage) I2cBus{clock, board::clock_tree().apb1_hz, kI2cHz};
+    if (!i2c->init().ok()) {
+        app::put(board::console(), "# i2c: bus stuck after recovery (check SDA/SCL pull-ups)\r\n");
+    }
+    app::AppSettings settings;
+    settings.mode = protocol::OutputMode::Text;
+    settings.baud = board::kConsoleBaud;
+    App* application = new (g_app_storage) App{*i2c, clock, board::console(), settings};
+
+    // Bring-up, retried for ever with the back-off inside (a sensor plugged in later is found).
+    while (!application->bring_up().ok()) {
+        application->poll_commands(board::console());
+    }
+    // Timer-paced loop: one read per sample period; a late loop shows up as missed samples.
+    const std::uint32_t period = application->period_us();
+    std::uint64_t deadline = clock.now_us();
+    for (;;) {
+        deadline += period;
+        while (clock.now_us() < deadline) {
+            application->poll_commands(board::console());
+        }
+        if (clock.now_us() > deadline + 4U * period) {
+            deadline = clock.now_us(); // far behind (a re-init stalled): resynchronise
+        }
+        (void)application->step();
+    }
+}
