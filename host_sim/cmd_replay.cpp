@@ -1,14 +1,56 @@
 // imu-sim replay: runs a Madgwick variant over a sample CSV (gzip'd or plain) and writes the
-// estimate CSV `t_s,qw,qx,qy,qz`, one row per input sample.
+// estimate CSV `t_s,qw,qx,qy,qz`, one row per input sample, at full precision (the filter run
+// directly: host_sim/lib/filter_replay.hpp). With --uart-out the input (sample CSV or register
+// trace) instead goes through the whole firmware application over the host HAL
+// (host_sim/lib/app_replay.hpp): driver, filter bank, protocol; the UART bytes are written to
+// FILE and the estimate CSV holds what the protocol carried, as `imu-sim qemu` decodes it.
 #include <cstdio>
 #include <string>
 #include <vector>
 
+#include <fstream>
+
+#include "host_sim/lib/app_replay.hpp"
 #include "host_sim/lib/cli.hpp"
 #include "host_sim/lib/command.hpp"
 #include "host_sim/lib/filter_replay.hpp"
+#include "host_sim/lib/replay_input.hpp"
 
 namespace {
+
+/// --uart-out: the application path (driver + filter bank + protocol over the host HAL).
+int run_through_app(const std::string& in, const imu_sim::FilterOptions& options,
+                    const std::string& output, const std::string& uart_out) {
+    const auto loaded = imu_sim::load_replay_input(in);
+    if (!loaded.trace) {
+        std::fprintf(stderr, "imu-sim replay: %s\n", loaded.error.c_str());
+        return 1;
+    }
+    imu_sim::AppReplayOptions app;
+    app.filter = imu_sim::filter_name(options.kind);
+    if (options.beta) {
+        app.beta = static_cast<float>(*options.beta);
+    }
+    const auto result = imu_sim::replay_through_app(*loaded.trace, in, app);
+    if (!result.error.empty()) {
+        std::fprintf(stderr, "imu-sim replay: %s\n", result.error.c_str());
+        return 1;
+    }
+    std::ofstream uart(uart_out, std::ios::binary);
+    uart << result.uart;
+    if (!uart) {
+        std::fprintf(stderr, "imu-sim replay: %s: cannot write\n", uart_out.c_str());
+        return 1;
+    }
+    std::string error;
+    if (!imu_sim::write_estimate_csv(output, result.rows, error)) {
+        std::fprintf(stderr, "imu-sim replay: %s\n", error.c_str());
+        return 1;
+    }
+    std::fprintf(stderr, "replay (application): %zu records, %zu estimates, filter %s\n",
+                 result.records, result.rows.size(), app.filter.c_str());
+    return 0;
+}
 
 int run(const std::vector<std::string>& args) {
     std::string names;
@@ -19,7 +61,8 @@ int run(const std::vector<std::string>& args) {
         "imu-sim replay SAMPLES.csv[.gz] [--filter NAME] [--beta B] -o ESTIMATE.csv",
         {{"filter", '\0', true, "NAME  " + names + " (default robust)"},
          {"beta", '\0', true, "B     gradient gain in rad/s (default: the variant's)"},
-         {"output", 'o', true, "FILE  estimate CSV to write (t_s,qw,qx,qy,qz)"}});
+         {"output", 'o', true, "FILE  estimate CSV to write (t_s,qw,qx,qy,qz)"},
+         {"uart-out", '\0', true, "FILE  run the firmware application instead; keep its UART bytes"}});
     const auto parsed = parser.parse(args);
     if (!parsed) {
         std::fprintf(stderr, "imu-sim replay: %s\n%s", parser.error().c_str(),
@@ -55,6 +98,9 @@ int run(const std::vector<std::string>& args) {
         options.beta = *v;
     }
     const std::string& in = parsed->positionals()[0];
+    if (const auto uart_out = parsed->get("uart-out")) {
+        return run_through_app(in, options, *parsed->get("output"), *uart_out);
+    }
     const auto loaded = imu_sim::load_sample_csv(in);
     if (!loaded.file) {
         std::fprintf(stderr, "imu-sim replay: %s\n", loaded.error.c_str());
