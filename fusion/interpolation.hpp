@@ -25,14 +25,6 @@ constexpr Quaternion<T> orient_for_path(const Quaternion<T>& a, const Quaternion
     return flip ? -b : b;
 }
 
-/// Turns the linear weights (1 - t, t) into sin((1 - t) Omega) / sin(Omega), sin(t Omega) /
-/// sin(Omega); Omega in (0, pi).
-template <class T> void slerp_weights(T omega, T& ka, T& kb) {
-    const T s = sin(omega);
-    ka = sin(ka * omega) / s;
-    kb = sin(kb * omega) / s;
-}
-
 } // namespace detail
 
 /// Component-wise (1 - t) a + t b after orienting b for `path`; not unit length in between.
@@ -74,16 +66,24 @@ Quaternion<T> slerp(const Quaternion<T>& a, const Quaternion<T>& b, T t,
     const T d = raw * sign;
     T ka = T(1) - t;
     T kb = t;
-    if (d >= T(0) && d < T(1) - detail::epsilon<T>()) {
-        detail::slerp_weights(detail::acos(d), ka, kb); // d in [0, 1): no clamp needed
-    } else if (d < T(0)) {
+    T omega = T(0);
+    if (d >= T(0)) {
+        if (d < T(1) - detail::epsilon<T>()) {
+            omega = detail::acos(d); // d in [0, 1): no clamp needed
+        }
+    } else {
         const T half_chord = (a + b * sign).norm() / T(2); // sin((pi - Omega) / 2)
         if (!(half_chord > detail::epsilon<T>())) {
             const Quaternion<T> p = a * Quaternion<T>{T(0), T(1), T(0), T(0)}; // unit, a . p = 0
             const T angle = pi_v<T> * t;
             return a * detail::cos(angle) + p * detail::sin(angle);
         }
-        detail::slerp_weights(pi_v<T> - T(2) * detail::asin_clamped(half_chord), ka, kb);
+        omega = pi_v<T> - T(2) * detail::asin_clamped(half_chord);
+    }
+    if (omega > T(0)) {
+        const T s = detail::sin(omega);
+        ka = detail::sin(ka * omega) / s;
+        kb = detail::sin(kb * omega) / s;
     }
     return a * ka + b * (kb * sign);
 }
