@@ -73,6 +73,7 @@ int run(const std::vector<std::string>& args) {
         "imu-sim eval --truth TRUTH (ESTIMATE | --filter NAME[,NAME...]) [--json]",
         {{"truth", '\0', true, "PATH  sample CSV with truth, or a folder of them"},
          {"filter", '\0', true, "NAMES replay these variants in-process instead of ESTIMATE"},
+         {"set", '\0', true, "K=V[,K=V] settings overrides for --filter (settings.hpp fields)"},
          {"json", '\0', false, "      machine-readable output"}});
     const auto parsed = parser.parse(args);
     if (!parsed) {
@@ -136,6 +137,12 @@ int run(const std::vector<std::string>& args) {
             if (by_filter) {
                 imu_sim::FilterOptions o;
                 o.kind = *imu_sim::filter_from_name(col);
+                if (const auto set = parsed->get("set")) {
+                    if (!imu_sim::parse_settings_overrides(*set, o, error)) {
+                        std::fprintf(stderr, "imu-sim eval: %s\n", error.c_str());
+                        return 2;
+                    }
+                }
                 auto rep = imu_sim::replay_samples(*loaded.file, o);
                 error = rep.error;
                 est = std::move(rep.rows);

@@ -61,6 +61,7 @@ int run(const std::vector<std::string>& args) {
         "imu-sim replay SAMPLES.csv[.gz] [--filter NAME] [--beta B] -o ESTIMATE.csv",
         {{"filter", '\0', true, "NAME  " + names + " (default robust)"},
          {"beta", '\0', true, "B     gradient gain in rad/s (default: the variant's)"},
+         {"set", '\0', true, "K=V[,K=V] override settings (fields of fusion/filter/settings.hpp)"},
          {"output", 'o', true, "FILE  estimate CSV to write (t_s,qw,qx,qy,qz)"},
          {"uart-out", '\0', true, "FILE  run the firmware application instead; keep its UART bytes"}});
     const auto parsed = parser.parse(args);
@@ -96,6 +97,13 @@ int run(const std::vector<std::string>& args) {
             return 2;
         }
         options.beta = *v;
+    }
+    if (const auto set = parsed->get("set")) {
+        std::string error;
+        if (!imu_sim::parse_settings_overrides(*set, options, error)) {
+            std::fprintf(stderr, "imu-sim replay: %s\n", error.c_str());
+            return 2;
+        }
     }
     const std::string& in = parsed->positionals()[0];
     if (const auto uart_out = parsed->get("uart-out")) {

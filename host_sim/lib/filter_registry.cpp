@@ -1,6 +1,7 @@
 #include "host_sim/lib/filter_registry.hpp"
 
 #include "fusion/filter/classic.hpp"
+#include "host_sim/lib/cli.hpp"
 #include "fusion/filter/robust.hpp"
 
 namespace imu_sim {
@@ -47,6 +48,65 @@ class Adapter final : public AnyFilter {
     Filter filter_;
 };
 
+struct Field {
+    const char* name;
+    float* value;
+    bool* flag;
+};
+
+std::vector<Field> fields(fusion::filter::ClassicSettings& s) {
+    return {{"beta", &s.beta, nullptr},
+            {"init_from_accel", nullptr, &s.init_from_accel},
+            {"max_dt_s", &s.max_dt_s, nullptr}};
+}
+
+std::vector<Field> fields(fusion::filter::RobustSettings& s) {
+    return {{"beta", &s.beta, nullptr},
+            {"init_from_accel", nullptr, &s.init_from_accel},
+            {"max_dt_s", &s.max_dt_s, nullptr},
+            {"accel_tau_s", &s.accel_tau_s, nullptr},
+            {"startup_gain", &s.startup_gain, nullptr},
+            {"startup_time_s", &s.startup_time_s, nullptr},
+            {"zeta", &s.zeta, nullptr},
+            {"rest_bias", nullptr, &s.rest_bias},
+            {"rest_gyro_dev_dps", &s.rest_gyro_dev_dps, nullptr},
+            {"rest_gyro_max_dps", &s.rest_gyro_max_dps, nullptr},
+            {"rest_accel_g", &s.rest_accel_g, nullptr},
+            {"rest_time_s", &s.rest_time_s, nullptr},
+            {"rest_lpf_tau_s", &s.rest_lpf_tau_s, nullptr},
+            {"rest_bias_tau_s", &s.rest_bias_tau_s, nullptr},
+            {"accel_reject_g", &s.accel_reject_g, nullptr},
+            {"gyro_range_dps", &s.gyro_range_dps, nullptr},
+            {"recovery_time_s", &s.recovery_time_s, nullptr}};
+}
+
+template <class Settings>
+bool apply_overrides(Settings& s, const FilterOptions& o, std::string& error) {
+    auto table = fields(s);
+    for (const auto& [name, value] : o.set) {
+        bool found = false;
+        for (const Field& f : table) {
+            if (name == f.name) {
+                found = true;
+                if (f.value != nullptr) {
+                    *f.value = static_cast<float>(value);
+                } else {
+                    *f.flag = value > 0.5;
+                }
+            }
+        }
+        if (!found) {
+            error = "unknown setting '" + name + "' for this filter (expected one of:";
+            for (const Field& f : table) {
+                error += std::string(" ") + f.name;
+            }
+            error += ")";
+            return false;
+        }
+    }
+    return true;
+}
+
 template <class Filter>
 std::unique_ptr<AnyFilter> build(const FilterOptions& o, std::string& error) {
     typename Filter::Settings s;
@@ -55,6 +115,9 @@ std::unique_ptr<AnyFilter> build(const FilterOptions& o, std::string& error) {
     }
     if constexpr (std::is_same_v<typename Filter::Settings, fusion::filter::RobustSettings>) {
         s.gyro_range_dps = static_cast<float>(o.gyro_range_dps);
+    }
+    if (!apply_overrides(s, o, error)) {
+        return nullptr;
     }
     auto f = std::make_unique<Adapter<Filter>>();
     const SettingsError e = f->configure(s);
@@ -66,6 +129,27 @@ std::unique_ptr<AnyFilter> build(const FilterOptions& o, std::string& error) {
 }
 
 } // namespace
+
+bool parse_settings_overrides(const std::string& text, FilterOptions& options, std::string& error) {
+    std::size_t start = 0;
+    while (start < text.size()) {
+        std::size_t comma = text.find(',', start);
+        if (comma == std::string::npos) {
+            comma = text.size();
+        }
+        const std::string item = text.substr(start, comma - start);
+        const std::size_t eq = item.find('=');
+        const auto value = eq == std::string::npos ? std::nullopt
+                                                   : imu_sim::cli::parse_double(item.substr(eq + 1));
+        if (eq == 0 || !value) {
+            error = "--set expects name=value[,name=value...], got '" + item + "'";
+            return false;
+        }
+        options.set.emplace_back(item.substr(0, eq), *value);
+        start = comma + 1;
+    }
+    return true;
+}
 
 std::optional<FilterKind> filter_from_name(const std::string& name) {
     for (FilterKind k : {FilterKind::classic, FilterKind::robust, FilterKind::classic_fixed,

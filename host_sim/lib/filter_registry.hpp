@@ -17,7 +17,13 @@ struct FilterOptions {
     FilterKind kind = FilterKind::robust;
     std::optional<double> beta;  ///< overrides the variant's default gain (rad/s)
     double gyro_range_dps = 0.0; ///< full scale for over-range recovery (robust); 0 = off
+    /// Settings overrides by field name (e.g. {"accel_tau_s", 1.5}); booleans take 0 / 1.
+    /// Names: the fields of fusion/filter/settings.hpp for the variant.
+    std::vector<std::pair<std::string, double>> set;
 };
+
+/// Parses "name=value[,name=value...]" into options.set; false with `error` set on bad text.
+bool parse_settings_overrides(const std::string& text, FilterOptions& options, std::string& error);
 
 class AnyFilter {
   public:

@@ -13,3 +13,6 @@ add_test(NAME imu_sim.eval.folder_json
          COMMAND imu-sim eval --truth ${SHARED_DATA_DIR}/broad --filter robust --json)
 set_tests_properties(imu_sim.eval.folder_json PROPERTIES
     PASS_REGULAR_EXPRESSION "\"mean_incl_rmse_deg\": {\"robust\": 0\\.[0-9]+}")
+add_test(NAME imu_sim.eval.set_unknown_setting
+         COMMAND imu-sim eval --truth ${_broad02} --filter robust --set nope=1)
+set_tests_properties(imu_sim.eval.set_unknown_setting PROPERTIES WILL_FAIL TRUE)

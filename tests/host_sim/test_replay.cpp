@@ -45,6 +45,27 @@ TEST(Replay, RejectsBadHeaders) {
     EXPECT_NE(imu_sim::replay_samples(f, {}).error.find("sample_rate_hz"), std::string::npos);
 }
 
+TEST(FilterRegistry, SettingsOverridesChangeTheFilterAndUnknownNamesAreErrors) {
+    imu_sim::FilterOptions o;
+    std::string err;
+    ASSERT_TRUE(imu_sim::parse_settings_overrides("accel_tau_s=1.5,rest_bias=0", o, err)) << err;
+    ASSERT_EQ(o.set.size(), 2u);
+    EXPECT_EQ(o.set[0].first, "accel_tau_s");
+    EXPECT_EQ(o.set[0].second, 1.5);
+    EXPECT_NE(imu_sim::make_filter(o, err), nullptr) << err;
+    // A constant 1 deg/s about z with the rest detector off is integrated, not learnt as bias.
+    const auto f = level_file(1000);
+    o.kind = imu_sim::FilterKind::robust;
+    const auto r = imu_sim::replay_samples(f, o);
+    ASSERT_TRUE(r.error.empty()) << r.error;
+    EXPECT_NEAR(2 * std::atan2(r.rows.back().qz, r.rows.back().qw) * 180 / M_PI, 10.0, 0.01);
+    imu_sim::FilterOptions bad;
+    EXPECT_FALSE(imu_sim::parse_settings_overrides("zeta", bad, err));
+    ASSERT_TRUE(imu_sim::parse_settings_overrides("nope=1", bad, err));
+    EXPECT_EQ(imu_sim::make_filter(bad, err), nullptr);
+    EXPECT_NE(err.find("unknown setting 'nope'"), std::string::npos) << err;
+}
+
 TEST(FilterRegistry, KnowsTheFourNamesAndRejectsOthers) {
     for (const char* n : {"classic", "robust", "classic-fixed", "robust-fixed"}) {
         const auto k = imu_sim::filter_from_name(n);
