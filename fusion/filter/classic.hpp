@@ -26,7 +26,12 @@ class Classic : public FilterBase<T> {
                 s.init_from_accel};
     }
 
-    constexpr Classic() : c_(coefficients(Settings{})) {}
+    /// The default settings' coefficients, computed at compile time (no run-time float for
+    /// fixed point). On a core without an FPU construct from constexpr coefficients like this;
+    /// configure() converts at run time (host and FPU targets).
+    static const Coefficients default_coefficients;
+
+    constexpr Classic() : c_(default_coefficients) {}
     constexpr explicit Classic(const Coefficients& c) : c_(c) {}
 
     /// Validates and applies settings; on error the filter keeps its previous settings.
@@ -88,5 +93,9 @@ class Classic : public FilterBase<T> {
   private:
     Coefficients c_;
 };
+
+template <class T>
+constexpr typename Classic<T>::Coefficients Classic<T>::default_coefficients =
+    Classic<T>::coefficients(ClassicSettings{});
 
 } // namespace fusion::filter

@@ -70,7 +70,12 @@ class Robust : public FilterBase<T> {
                 rj > 0.0};
     }
 
-    Robust() : c_(coefficients(Settings{})) {}
+    /// The default settings' coefficients, computed at compile time (no run-time float for
+    /// fixed point). On a core without an FPU construct from constexpr coefficients like this;
+    /// configure() converts at run time (host and FPU targets).
+    static const Coefficients default_coefficients;
+
+    Robust() : c_(default_coefficients) {}
     constexpr explicit Robust(const Coefficients& c) : c_(c) {}
 
     /// Validates and applies settings; on error the filter keeps its previous settings.
@@ -237,5 +242,9 @@ class Robust : public FilterBase<T> {
     T elapsed_ = T(0), rest_elapsed_ = T(0), recovery_left_ = T(0);
     Flags flags_{};
 };
+
+template <class T>
+constexpr typename Robust<T>::Coefficients Robust<T>::default_coefficients =
+    Robust<T>::coefficients(RobustSettings{});
 
 } // namespace fusion::filter
