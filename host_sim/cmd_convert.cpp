@@ -70,12 +70,14 @@ bool convert_text(const Options& o, const std::string& text, long line) {
 int run(const std::vector<std::string>& args) {
     imu_sim::cli::Parser parser(
         kUsage,
-        {{"from", '\0', true, "FORMAT  input representation (required)"},
-         {"to", '\0', true, "FORMAT  output representation (required)"},
-         {"seq", '\0', true, "SEQ  Euler sequence XYZ..ZYZ (default ZYX); lower case = extrinsic"},
-         {"to-seq", '\0', true, "SEQ  Euler sequence of the output (default: --seq)"},
-         {"extrinsic", '\0', false, "Euler angles about fixed axes (default intrinsic)"},
-         {"deg", '\0', false, "angles in degrees (Euler, axis-angle angle, rotvec length)"}});
+        {{"from", '\0', true, "FORMAT       input representation (required)"},
+         {"to", '\0', true, "FORMAT         output representation (required)"},
+         {"seq", '\0', true,
+          "SEQ           Euler sequence XYZ..ZYZ (default ZYX); lower case = extrinsic"},
+         {"to-seq", '\0', true, "SEQ        Euler sequence of the output (default: --seq)"},
+         {"extrinsic", '\0', false, "        Euler angles about fixed axes (default intrinsic)"},
+         {"deg", '\0', false,
+          "              angles in degrees (Euler, axis-angle angle, rotvec length)"}});
     const std::optional<imu_sim::cli::Parsed> p = parser.parse(args);
     if (!p) {
         std::fprintf(stderr, "imu-sim convert: %s\n", parser.error().c_str());
