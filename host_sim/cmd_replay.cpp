@@ -1,10 +1,13 @@
-// imu-sim replay: runs a Madgwick variant over a sample CSV (gzip'd or plain) and writes the
-// estimate CSV `t_s,qw,qx,qy,qz`, one row per input sample, at full precision (the filter run
-// directly: host_sim/lib/filter_replay.hpp). With --uart-out the input (sample CSV or register
-// trace) instead goes through the whole firmware application over the host HAL
-// (host_sim/lib/app_replay.hpp): driver, filter bank, protocol; the UART bytes are written to
-// FILE and the estimate CSV holds what the protocol carried, as `imu-sim qemu` decodes it.
+// imu-sim replay: runs the firmware application over the host HAL (host_sim/lib/app_replay.hpp)
+// on a register trace or a sample CSV (gzip'd or plain; imported into the trace the driver would
+// produce): driver, filter bank, protocol, then the decoder. Writes the estimate CSV
+// `t_s,qw,qx,qy,qz`, one row per sample, as the protocol carried it (and `imu-sim qemu`
+// decodes it), and with --uart-out the UART bytes. --direct instead runs the filter alone on a
+// sample CSV at full precision (host_sim/lib/filter_replay.hpp), with --set overrides.
+#include <unistd.h>
+
 #include <cstdio>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -18,9 +21,10 @@
 
 namespace {
 
-/// --uart-out: the application path (driver + filter bank + protocol over the host HAL).
+/// The application path (driver + filter bank + protocol over the host HAL).
 int run_through_app(const std::string& in, const imu_sim::FilterOptions& options,
-                    const std::string& output, const std::string& uart_out) {
+                    protocol::OutputMode mode, const std::string& output,
+                    const std::optional<std::string>& uart_out) {
     const auto loaded = imu_sim::load_replay_input(in);
     if (!loaded.trace) {
         std::fprintf(stderr, "imu-sim replay: %s\n", loaded.error.c_str());
@@ -28,6 +32,17 @@ int run_through_app(const std::string& in, const imu_sim::FilterOptions& options
     }
     imu_sim::AppReplayOptions app;
     app.filter = imu_sim::filter_name(options.kind);
+    app.mode = mode;
+    if (isatty(STDERR_FILENO) != 0 && loaded.trace->records.size() > 200'000) {
+        app.progress = [](std::size_t done, std::size_t total) {
+            const int percent = static_cast<int>(100.0 * static_cast<double>(done) /
+                                                 static_cast<double>(total));
+            std::fprintf(stderr, "\rreplay: [%-50s] %3d%%", std::string(static_cast<std::size_t>(percent / 2), '#').c_str(), percent);
+            if (done == total) {
+                std::fputc('\n', stderr);
+            }
+        };
+    }
     if (options.beta) {
         app.beta = static_cast<float>(*options.beta);
     }
@@ -36,19 +51,24 @@ int run_through_app(const std::string& in, const imu_sim::FilterOptions& options
         std::fprintf(stderr, "imu-sim replay: %s\n", result.error.c_str());
         return 1;
     }
-    std::ofstream uart(uart_out, std::ios::binary);
-    uart << result.uart;
-    if (!uart) {
-        std::fprintf(stderr, "imu-sim replay: %s: cannot write\n", uart_out.c_str());
-        return 1;
+    if (uart_out) {
+        std::ofstream uart(*uart_out, std::ios::binary);
+        uart << result.uart;
+        if (!uart) {
+            std::fprintf(stderr, "imu-sim replay: %s: cannot write\n", uart_out->c_str());
+            return 1;
+        }
     }
     std::string error;
     if (!imu_sim::write_estimate_csv(output, result.rows, error)) {
         std::fprintf(stderr, "imu-sim replay: %s\n", error.c_str());
         return 1;
     }
-    std::fprintf(stderr, "replay (application): %zu records, %zu estimates, filter %s\n",
-                 result.records, result.rows.size(), app.filter.c_str());
+    std::fprintf(stderr,
+                 "replay: %zu transactions, %zu estimates, filter %s; %u read errors, %u "
+                 "samples missed\n",
+                 result.records, result.rows.size(), app.filter.c_str(),
+                 result.counters.read_errors, result.counters.missed);
     return 0;
 }
 
@@ -58,12 +78,15 @@ int run(const std::vector<std::string>& args) {
         names += (names.empty() ? "" : ", ") + n;
     }
     imu_sim::cli::Parser parser(
-        "imu-sim replay SAMPLES.csv[.gz] [--filter NAME] [--beta B] -o ESTIMATE.csv",
+        "imu-sim replay TRACE|SAMPLES.csv[.gz] [--filter NAME] [--beta B] [--mode text|binary] "
+        "-o ESTIMATE.csv [--uart-out BYTES]",
         {{"filter", '\0', true, "NAME  " + names + " (default robust)"},
          {"beta", '\0', true, "B     gradient gain in rad/s (default: the variant's)"},
-         {"set", '\0', true, "K=V[,K=V] override settings (fields of fusion/filter/settings.hpp)"},
+         {"mode", '\0', true, "M     UART protocol: binary (default) or text"},
          {"output", 'o', true, "FILE  estimate CSV to write (t_s,qw,qx,qy,qz)"},
-         {"uart-out", '\0', true, "FILE  run the firmware application instead; keep its UART bytes"}});
+         {"uart-out", '\0', true, "FILE  keep the application's UART bytes"},
+         {"direct", '\0', false, "      the filter alone on a sample CSV (full precision)"},
+         {"set", '\0', true, "K=V[,K=V] with --direct: override settings (fusion/filter/settings.hpp)"}});
     const auto parsed = parser.parse(args);
     if (!parsed) {
         std::fprintf(stderr, "imu-sim replay: %s\n%s", parser.error().c_str(),
@@ -106,8 +129,28 @@ int run(const std::vector<std::string>& args) {
         }
     }
     const std::string& in = parsed->positionals()[0];
-    if (const auto uart_out = parsed->get("uart-out")) {
-        return run_through_app(in, options, *parsed->get("output"), *uart_out);
+    if (!parsed->has("direct")) {
+        if (parsed->has("set")) {
+            std::fprintf(stderr, "imu-sim replay: --set needs --direct (the application uses "
+                                 "the settings compiled into the firmware)\n");
+            return 2;
+        }
+        protocol::OutputMode mode = protocol::OutputMode::Binary;
+        const std::string mode_name = parsed->get("mode").value_or("binary");
+        if (mode_name == "text") {
+            mode = protocol::OutputMode::Text;
+        } else if (mode_name != "binary") {
+            std::fprintf(stderr, "imu-sim replay: --mode must be binary or text, got '%s'\n",
+                         mode_name.c_str());
+            return 2;
+        }
+        return run_through_app(in, options, mode, *parsed->get("output"),
+                               parsed->get("uart-out"));
+    }
+    if (parsed->has("uart-out") || parsed->has("mode")) {
+        std::fprintf(stderr, "imu-sim replay: --uart-out and --mode need the application path "
+                             "(drop --direct)\n");
+        return 2;
     }
     const auto loaded = imu_sim::load_sample_csv(in);
     if (!loaded.file) {
@@ -124,12 +167,13 @@ int run(const std::vector<std::string>& args) {
         std::fprintf(stderr, "imu-sim replay: %s\n", error.c_str());
         return 1;
     }
-    std::fprintf(stderr, "replay: %zu samples, filter %s, %u rejected\n", result.rows.size(),
+    std::fprintf(stderr, "replay (direct): %zu samples, filter %s, %u rejected\n", result.rows.size(),
                  imu_sim::filter_name(options.kind), result.rejected);
     return 0;
 }
 
 const bool registered =
-    imu_sim::register_command({"replay", "run a filter over a sample CSV, write the estimate", &run});
+    imu_sim::register_command({"replay", "run the firmware application over a trace or CSV, "
+                                         "write the estimate", &run});
 
 } // namespace

@@ -83,8 +83,16 @@ AppReplayResult run(const hal::host::Trace& trace, const std::string& name,
     if (!application.bring_up().ok() && !bus.bus().mismatch()) {
         out.error = name + ": sensor bring-up failed over the trace";
     }
-    while (out.error.empty() && !bus.bus().mismatch() && bus.bus().remaining() > 0) {
+    const std::size_t total = trace.records.size();
+    for (std::size_t steps = 0;
+         out.error.empty() && !bus.bus().mismatch() && bus.bus().remaining() > 0; ++steps) {
         (void)application.step();
+        if (options.progress && steps % 20'000 == 0) {
+            options.progress(bus.bus().position(), total);
+        }
+    }
+    if (options.progress) {
+        options.progress(total, total);
     }
     if (bus.bus().mismatch()) {
         out.error = *bus.bus().mismatch();

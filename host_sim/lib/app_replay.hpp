@@ -4,6 +4,7 @@
 // the trace's own times as the clock. The UART bytes it produces are what the emulated image
 // sends for the same trace and filter, byte for byte (the ctest `e2e.qemu_matches_host_*`).
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -18,6 +19,8 @@ struct AppReplayOptions {
     std::string filter = "robust";  ///< classic, robust, classic-fixed, robust-fixed
     std::optional<float> beta;      ///< float filters only
     protocol::OutputMode mode = protocol::OutputMode::Binary;
+    /// Called now and then with (records replayed, records in the trace); may be empty.
+    std::function<void(std::size_t, std::size_t)> progress;
 };
 
 struct AppReplayResult {
