@@ -10,4 +10,4 @@ add_test(NAME imu_sim.replay.broad02_classic
          COMMAND imu-sim replay ${_broad} --filter classic --beta 0.033
                  -o ${CMAKE_CURRENT_BINARY_DIR}/replay_broad02_classic.csv)
 set_tests_properties(imu_sim.replay.broad02_classic PROPERTIES
-    FIXTURES_SETUP replay_broad02 PASS_REGULAR_EXPRESSION "53240 samples")
+    FIXTURES_SETUP replay_broad02 PASS_REGULAR_EXPRESSION "53240 estimates")
