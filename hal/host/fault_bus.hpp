@@ -38,7 +38,12 @@ template <class Bus> class FaultBus {
   public:
     explicit FaultBus(Bus& inner) : inner_{inner} {}
 
-    void add(const BusFault& fault) { faults_.push_back(fault); }
+    /// Schedules a fault. Faults wholly in the past are dropped first, so a long run that keeps
+    /// adding faults at the current transaction() costs O(pending faults) per transaction.
+    void add(const BusFault& fault) {
+        prune();
+        faults_.push_back(Pending{fault, false});
+    }
 
     I2cStatus write(std::uint8_t address, const std::uint8_t* tx, std::size_t n) {
         const std::size_t index = transactions_++;
@@ -71,11 +76,11 @@ template <class Bus> class FaultBus {
     I2cStatus recover() {
         ++recover_calls_;
         if (stuck()) {
-            if (faults_[stuck_index_].release_after_pulses > 9) {
+            if (faults_[stuck_index_].fault.release_after_pulses > 9) {
                 return Err{I2cError::BusBusy}; // 9 pulses did not free SDA: fatal
             }
+            faults_[stuck_index_].cleared = true; // this fault is over; later ones still apply
             stuck_index_ = NONE;
-            stuck_cleared_ = true;
         }
         return inner_.recover();
     }
@@ -96,9 +101,9 @@ template <class Bus> class FaultBus {
     };
 
     Maybe failure(std::size_t index) {
-        for (std::size_t i = 0; i < faults_.size(); ++i) {
-            if (faults_[i].kind == BusFault::Kind::StuckBus && index >= faults_[i].at &&
-                !stuck() && !stuck_cleared_) {
+        for (std::size_t i = 0; i < faults_.size() && !stuck(); ++i) {
+            const Pending& p = faults_[i];
+            if (p.fault.kind == BusFault::Kind::StuckBus && index >= p.fault.at && !p.cleared) {
                 stuck_index_ = i;
             }
         }
@@ -106,7 +111,8 @@ template <class Bus> class FaultBus {
             ++injected_;
             return {true, I2cError::BusBusy};
         }
-        for (const BusFault& f : faults_) {
+        for (const Pending& p : faults_) {
+            const BusFault& f = p.fault;
             if (index < f.at || index >= f.at + f.count) {
                 continue;
             }
@@ -132,7 +138,8 @@ template <class Bus> class FaultBus {
     }
 
     const BusFault* flip(std::size_t index, bool tx) const {
-        for (const BusFault& f : faults_) {
+        for (const Pending& p : faults_) {
+            const BusFault& f = p.fault;
             if (f.kind == BusFault::Kind::BitFlip && f.at == index && f.in_tx == tx) {
                 return &f;
             }
@@ -140,14 +147,37 @@ template <class Bus> class FaultBus {
         return nullptr;
     }
 
+    struct Pending {
+        BusFault fault;
+        bool cleared; ///< StuckBus: freed by a successful recover()
+    };
+
+    /// Drops faults that can no longer apply (never while the bus is stuck: stuck_index_ stays).
+    void prune() {
+        if (stuck()) {
+            return;
+        }
+        std::size_t kept = 0;
+        for (std::size_t i = 0; i < faults_.size(); ++i) {
+            const BusFault& f = faults_[i].fault;
+            const bool over = f.kind == BusFault::Kind::StuckBus ? faults_[i].cleared
+                              : f.kind == BusFault::Kind::BitFlip
+                                  ? f.at < transactions_
+                                  : f.at + f.count <= transactions_;
+            if (!over) {
+                faults_[kept++] = faults_[i];
+            }
+        }
+        faults_.resize(kept);
+    }
+
     Bus& inner_;
-    std::vector<BusFault> faults_;
+    std::vector<Pending> faults_;
     std::size_t transactions_ = 0;
     std::size_t injected_ = 0;
     std::size_t recover_calls_ = 0;
     static constexpr std::size_t NONE = ~std::size_t{0};
     std::size_t stuck_index_ = NONE;
-    bool stuck_cleared_ = false;
 };
 
 } // namespace hal::host

@@ -153,7 +153,7 @@ ModelSample Mpu6050Model::output_for(std::size_t index) const {
     for (unsigned i = 0; i < 3; ++i) {
         double a = a_in[i] * a_ratio;
         if ((accel_st & a_bits[i]) != 0) {
-            const unsigned code = ((st[i] >> 5) << 2) | ((st[3] >> (4 - 2 * i)) & 3u);
+            const unsigned code = ((unsigned{st[i]} >> 5U) << 2U) | ((unsigned{st[3]} >> (4U - 2U * i)) & 3U);
             a += accel_factory_trim_lsb(code) * options_.self_test_response *
                  static_cast<double>(mpu6050::accel_lsb_per_g(accel_range)) / 4096.0;
         }

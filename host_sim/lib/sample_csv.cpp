@@ -182,7 +182,7 @@ LoadResult load_sample_csv(const std::string& path) {
     std::unique_ptr<char[]> buffer{new char[BUFFER_SIZE]};
     long line = 0;
     bool columns_seen = false;
-    double previous_t = -INFINITY;
+    double previous_t = -HUGE_VAL;
     std::optional<long> rate_line;
     while (gzgets(file.get(), buffer.get(), BUFFER_SIZE) != nullptr) {
         ++line;
