@@ -52,9 +52,8 @@ template <class B, class = void> struct is_i2c_bus : std::false_type {};
 ///   `Status<I2cError> recover()`.
 template <class B>
 struct is_i2c_bus<
-    B, std::void_t<decltype(std::declval<B&>().write(std::uint8_t{},
-                                                     std::declval<const std::uint8_t*>(),
-                                                     std::size_t{})),
+    B, std::void_t<decltype(std::declval<B&>().write(
+                       std::uint8_t{}, std::declval<const std::uint8_t*>(), std::size_t{})),
                    decltype(std::declval<B&>().write_read(
                        std::uint8_t{}, std::declval<const std::uint8_t*>(), std::size_t{},
                        std::declval<std::uint8_t*>(), std::size_t{})),

@@ -8,9 +8,7 @@
 namespace hal {
 
 /// Tag for constructing an error result: `return Err{I2cError::Timeout};`.
-template <class E> struct Err {
-    E error;
-};
+template <class E> struct Err { E error; };
 template <class E> Err(E) -> Err<E>;
 
 template <class T, class E> class [[nodiscard]] Result {
@@ -18,8 +16,8 @@ template <class T, class E> class [[nodiscard]] Result {
                   "Result holds plain values only (freestanding, no destructors to run)");
 
   public:
-    constexpr Result(T value) : ok_{true}, value_{value} {}             // NOLINT: implicit by design
-    constexpr Result(Err<E> err) : ok_{false}, error_{err.error} {}    // NOLINT: implicit by design
+    constexpr Result(T value) : ok_{true}, value_{value} {}         // NOLINT: implicit by design
+    constexpr Result(Err<E> err) : ok_{false}, error_{err.error} {} // NOLINT: implicit by design
 
     [[nodiscard]] constexpr bool ok() const { return ok_; }
     constexpr explicit operator bool() const { return ok_; }
@@ -42,7 +40,7 @@ template <class T, class E> class [[nodiscard]] Result {
 template <class E> class [[nodiscard]] Status {
   public:
     constexpr Status() = default;
-    constexpr Status(Err<E> err) : ok_{false}, error_{err.error} {}    // NOLINT: implicit by design
+    constexpr Status(Err<E> err) : ok_{false}, error_{err.error} {} // NOLINT: implicit by design
 
     [[nodiscard]] constexpr bool ok() const { return ok_; }
     constexpr explicit operator bool() const { return ok_; }

@@ -12,10 +12,11 @@
 namespace {
 
 int run(const std::vector<std::string>& args) {
-    imu_sim::cli::Parser parser{"usage: imu-sim check TRACE\n"
-                                "Validates a register trace (imu-trace v1, plain or gzip'd) and prints\n"
-                                "transactions per device and operation, errors recorded, time span and samples.",
-                                {}};
+    imu_sim::cli::Parser parser{
+        "usage: imu-sim check TRACE\n"
+        "Validates a register trace (imu-trace v1, plain or gzip'd) and prints\n"
+        "transactions per device and operation, errors recorded, time span and samples.",
+        {}};
     const auto parsed = parser.parse(args);
     if (!parsed) {
         std::fprintf(stderr, "imu-sim check: %s\n", parser.error().c_str());
@@ -26,7 +27,8 @@ int run(const std::vector<std::string>& args) {
         return 0;
     }
     if (parsed->positionals().size() != 1) {
-        std::fprintf(stderr, "imu-sim check: expected exactly one TRACE file\n%s", parser.help_text().c_str());
+        std::fprintf(stderr, "imu-sim check: expected exactly one TRACE file\n%s",
+                     parser.help_text().c_str());
         return 2;
     }
     const std::string& path = parsed->positionals()[0];
@@ -40,6 +42,7 @@ int run(const std::vector<std::string>& args) {
     return 0;
 }
 
-const bool registered = imu_sim::register_command({"check", "validate a register trace and summarise it", &run});
+const bool registered =
+    imu_sim::register_command({"check", "validate a register trace and summarise it", &run});
 
 } // namespace

@@ -39,7 +39,8 @@ std::vector<std::string> split_names(const std::string& s) {
     std::size_t start = 0;
     while (start <= s.size()) {
         const std::size_t comma = s.find(',', start);
-        out.push_back(s.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
+        out.push_back(
+            s.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
         if (comma == std::string::npos) {
             break;
         }
@@ -88,8 +89,10 @@ int run(const std::vector<std::string>& args) {
     const auto truth_arg = parsed->get("truth");
     const bool by_filter = parsed->has("filter");
     if (!truth_arg || parsed->positionals().size() != (by_filter ? 0u : 1u)) {
-        std::fprintf(stderr, "imu-sim eval: expected --truth TRUTH and either one ESTIMATE or "
-                             "--filter\n%s", parser.help_text().c_str());
+        std::fprintf(stderr,
+                     "imu-sim eval: expected --truth TRUTH and either one ESTIMATE or "
+                     "--filter\n%s",
+                     parser.help_text().c_str());
         return 2;
     }
     std::vector<std::string> columns;
@@ -117,7 +120,8 @@ int run(const std::vector<std::string>& args) {
         }
         std::sort(truths.begin(), truths.end());
         if (truths.empty()) {
-            std::fprintf(stderr, "imu-sim eval: %s: no .csv or .csv.gz files\n", truth_arg->c_str());
+            std::fprintf(stderr, "imu-sim eval: %s: no .csv or .csv.gz files\n",
+                         truth_arg->c_str());
             return 1;
         }
     } else {
@@ -147,8 +151,9 @@ int run(const std::vector<std::string>& args) {
                 error = rep.error;
                 est = std::move(rep.rows);
             } else {
-                const fs::path e = folder ? fs::path(parsed->positionals()[0]) / (trial_stem(t) + ".csv")
-                                          : fs::path(parsed->positionals()[0]);
+                const fs::path e =
+                    folder ? fs::path(parsed->positionals()[0]) / (trial_stem(t) + ".csv")
+                           : fs::path(parsed->positionals()[0]);
                 imu_sim::read_estimate_csv(e.string(), est, error);
             }
             imu_sim::EvalResult r;
@@ -207,7 +212,7 @@ int run(const std::vector<std::string>& args) {
     return 0;
 }
 
-const bool registered = imu_sim::register_command(
-    {"eval", "inclination RMSE of estimates against BROAD truth", &run});
+const bool registered =
+    imu_sim::register_command({"eval", "inclination RMSE of estimates against BROAD truth", &run});
 
 } // namespace

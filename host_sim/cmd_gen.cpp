@@ -92,7 +92,8 @@ int run(const std::vector<std::string>& args) {
         !integer(*parsed, "accel-fs", accel_fs) || !integer(*parsed, "gyro-fs", gyro_fs) ||
         !number(*parsed, "rate-dps", scenario.rate_dps) ||
         !number(*parsed, "roll", scenario.roll_deg) ||
-        !number(*parsed, "pitch", scenario.pitch_deg) || !number(*parsed, "rest", scenario.rest_s)) {
+        !number(*parsed, "pitch", scenario.pitch_deg) ||
+        !number(*parsed, "rest", scenario.rest_s)) {
         return 2;
     }
     scenario.tilt_given = parsed->has("roll") || parsed->has("pitch");

@@ -38,8 +38,10 @@ int run(const std::vector<std::string>& args) {
     }
     const auto from = parsed->get("from");
     const auto output = parsed->get("output");
-    if (!from || (*from != "csv" && *from != "sigrok") || !output || parsed->positionals().size() != 1) {
-        std::fprintf(stderr, "imu-sim import: expected --from csv|sigrok, one INPUT and -o TRACE\n%s",
+    if (!from || (*from != "csv" && *from != "sigrok") || !output ||
+        parsed->positionals().size() != 1) {
+        std::fprintf(stderr,
+                     "imu-sim import: expected --from csv|sigrok, one INPUT and -o TRACE\n%s",
                      parser.help_text().c_str());
         return 2;
     }
@@ -48,12 +50,15 @@ int run(const std::vector<std::string>& args) {
     std::vector<std::string> warnings;
     if (*from == "csv") {
         imu_sim::CsvImportOptions o;
-        for (const auto& [name, field] : {std::pair{"first-row", &o.first_row}, std::pair{"rows", &o.max_rows}}) {
+        for (const auto& [name, field] :
+             {std::pair{"first-row", &o.first_row}, std::pair{"rows", &o.max_rows}}) {
             if (const auto v = parsed->get(name)) {
                 const auto n = imu_sim::cli::parse_int(*v);
                 if (!n || *n < 0) {
-                    std::fprintf(stderr, "imu-sim import: --%s: expected a non-negative integer, found '%s'\n",
-                                 name, v->c_str());
+                    std::fprintf(
+                        stderr,
+                        "imu-sim import: --%s: expected a non-negative integer, found '%s'\n", name,
+                        v->c_str());
                     return 2;
                 }
                 *field = static_cast<std::size_t>(*n);
@@ -79,7 +84,9 @@ int run(const std::vector<std::string>& args) {
         if (const auto a = parsed->get("address")) {
             const auto v = imu_sim::cli::parse_int(*a);
             if (!v || *v < 0 || *v > 0x7F) {
-                std::fprintf(stderr, "imu-sim import: --address: expected a 7-bit address, found '%s'\n", a->c_str());
+                std::fprintf(stderr,
+                             "imu-sim import: --address: expected a 7-bit address, found '%s'\n",
+                             a->c_str());
                 return 2;
             }
             o.address = static_cast<std::uint8_t>(*v);
@@ -102,7 +109,8 @@ int run(const std::vector<std::string>& args) {
     }
     const auto s = imu_sim::summarize(trace);
     std::printf("wrote %s: %zu transactions from %zu device(s), %zu sample reads, %zu malformed\n",
-                output->c_str(), s.transactions, s.devices.size(), s.sample_bursts, s.malformed_lines.size());
+                output->c_str(), s.transactions, s.devices.size(), s.sample_bursts,
+                s.malformed_lines.size());
     return (parsed->has("strict") && !s.malformed_lines.empty()) ? 1 : 0;
 }
 

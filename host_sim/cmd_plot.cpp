@@ -54,9 +54,11 @@ int run(const std::vector<std::string>& args) {
         return 1;
     }
     if (estimate.size() != truth.rows.size()) {
-        std::fprintf(stderr, "imu-sim plot: %s has %zu rows but %s has %zu: one estimate per "
-                             "truth row expected\n", estimate_path.c_str(), estimate.size(),
-                     truth_path->c_str(), truth.rows.size());
+        std::fprintf(stderr,
+                     "imu-sim plot: %s has %zu rows but %s has %zu: one estimate per "
+                     "truth row expected\n",
+                     estimate_path.c_str(), estimate.size(), truth_path->c_str(),
+                     truth.rows.size());
         return 1;
     }
 
@@ -77,11 +79,11 @@ int run(const std::vector<std::string>& args) {
     const char* names[3] = {"roll (x)", "pitch (y)", "yaw (z, heading aligned at start)"};
     std::vector<imu_sim::svg::Panel> panels(4);
     for (int k = 0; k < 3; ++k) {
-        panels[static_cast<std::size_t>(k)] = {names[k], "deg",
-                                               {{"truth", "#9a9a9a", {}, {}},
-                                                {"estimate", "#d62728", {}, {}}}};
+        panels[static_cast<std::size_t>(k)] = {
+            names[k], "deg", {{"truth", "#9a9a9a", {}, {}}, {"estimate", "#d62728", {}, {}}}};
     }
-    panels[3] = {"error", "deg", {{"inclination", "#1f77b4", {}, {}}, {"heading", "#ff7f0e", {}, {}}}};
+    panels[3] = {
+        "error", "deg", {{"inclination", "#1f77b4", {}, {}}, {"heading", "#ff7f0e", {}, {}}}};
     const auto add = [&](std::size_t panel, std::size_t series, double t, double v) {
         auto& s = panels[panel].series[series];
         // An angle wrapping at +-180 deg breaks the line instead of drawing a vertical stroke.
@@ -131,7 +133,8 @@ int run(const std::vector<std::string>& args) {
             add(3, 1, t, nan);
         }
     }
-    const std::string title = parsed->get("title").value_or(estimate_path + " against " + *truth_path);
+    const std::string title =
+        parsed->get("title").value_or(estimate_path + " against " + *truth_path);
     const std::string svg = imu_sim::svg::render(title, panels);
     std::FILE* out = std::fopen(output->c_str(), "wb");
     if (out == nullptr || std::fwrite(svg.data(), 1, svg.size(), out) != svg.size()) {
@@ -142,7 +145,8 @@ int run(const std::vector<std::string>& args) {
         return 1;
     }
     std::fclose(out);
-    std::fprintf(stderr, "imu-sim plot: wrote %s (%zu samples)\n", output->c_str(), estimate.size());
+    std::fprintf(stderr, "imu-sim plot: wrote %s (%zu samples)\n", output->c_str(),
+                 estimate.size());
     return 0;
 }
 

@@ -80,17 +80,19 @@ int run(const std::vector<std::string>& args) {
                      board_name->c_str());
         return 2;
     }
-    const std::string elf = parsed->get("elf").value_or(
-        std::string(IMU_SIM_SOURCE_DIR) + "/build/" + board->preset +
-        "/firmware/boards/replay-fw.elf");
+    const std::string elf =
+        parsed->get("elf").value_or(std::string(IMU_SIM_SOURCE_DIR) + "/build/" + board->preset +
+                                    "/firmware/boards/replay-fw.elf");
     if (!fs::exists(elf)) {
-        std::fprintf(stderr, "imu-sim qemu: %s not found: build it with `cmake --workflow "
-                             "--preset %s` (or give --elf)\n", elf.c_str(), board->preset);
+        std::fprintf(stderr,
+                     "imu-sim qemu: %s not found: build it with `cmake --workflow "
+                     "--preset %s` (or give --elf)\n",
+                     elf.c_str(), board->preset);
         return 1;
     }
     const std::string filter = parsed->get("filter").value_or(board->default_filter);
-    const double timeout_s = imu_sim::cli::parse_double(parsed->get("timeout").value_or("600"))
-                                 .value_or(600.0);
+    const double timeout_s =
+        imu_sim::cli::parse_double(parsed->get("timeout").value_or("600")).value_or(600.0);
 
     const std::string& input = parsed->positionals()[0];
     const auto loaded = imu_sim::load_replay_input(input);
@@ -100,8 +102,8 @@ int run(const std::vector<std::string>& args) {
     }
     // QEMU reads the trace through semihosting from a file: write the (imported) trace out.
     std::error_code ec;
-    const fs::path dir = fs::temp_directory_path(ec) /
-                         ("imu-sim-qemu-" + std::to_string(::getpid()));
+    const fs::path dir =
+        fs::temp_directory_path(ec) / ("imu-sim-qemu-" + std::to_string(::getpid()));
     fs::create_directories(dir, ec);
     const fs::path trace_path = dir / "input.trace";
     const fs::path uart_path = dir / "uart.bin";
@@ -119,7 +121,8 @@ int run(const std::vector<std::string>& args) {
     const int rc = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 
     std::ifstream uart(uart_path, std::ios::binary);
-    const std::string bytes((std::istreambuf_iterator<char>(uart)), std::istreambuf_iterator<char>());
+    const std::string bytes((std::istreambuf_iterator<char>(uart)),
+                            std::istreambuf_iterator<char>());
     const auto decoded = imu_sim::decode::decode_bytes(bytes, imu_sim::decode::StreamMode::binary);
     if (const auto keep = parsed->get("uart-out")) {
         std::ofstream(*keep, std::ios::binary) << bytes;
@@ -127,9 +130,10 @@ int run(const std::vector<std::string>& args) {
     fs::remove_all(dir, ec);
     if (rc != 0) {
         std::fprintf(stderr, "imu-sim qemu: the firmware ended with status %d (%s)\n", rc,
-                     rc == 3 ? "a transaction did not match the trace"
-                     : rc == 2 ? "bad arguments or trace"
-                     : rc == 124 ? "timed out" : "see its messages");
+                     rc == 3     ? "a transaction did not match the trace"
+                     : rc == 2   ? "bad arguments or trace"
+                     : rc == 124 ? "timed out"
+                                 : "see its messages");
         return 1;
     }
     if (!imu_sim::write_estimate_csv(*output, decoded.rows, error)) {

@@ -35,9 +35,10 @@ int run_through_app(const std::string& in, const imu_sim::FilterOptions& options
     app.mode = mode;
     if (isatty(STDERR_FILENO) != 0 && loaded.trace->records.size() > 200'000) {
         app.progress = [](std::size_t done, std::size_t total) {
-            const int percent = static_cast<int>(100.0 * static_cast<double>(done) /
-                                                 static_cast<double>(total));
-            std::fprintf(stderr, "\rreplay: [%-50s] %3d%%", std::string(static_cast<std::size_t>(percent / 2), '#').c_str(), percent);
+            const int percent =
+                static_cast<int>(100.0 * static_cast<double>(done) / static_cast<double>(total));
+            std::fprintf(stderr, "\rreplay: [%-50s] %3d%%",
+                         std::string(static_cast<std::size_t>(percent / 2), '#').c_str(), percent);
             if (done == total) {
                 std::fputc('\n', stderr);
             }
@@ -86,7 +87,8 @@ int run(const std::vector<std::string>& args) {
          {"output", 'o', true, "FILE  estimate CSV to write (t_s,qw,qx,qy,qz)"},
          {"uart-out", '\0', true, "FILE  keep the application's UART bytes"},
          {"direct", '\0', false, "      the filter alone on a sample CSV (full precision)"},
-         {"set", '\0', true, "K=V[,K=V] with --direct: override settings (fusion/filter/settings.hpp)"}});
+         {"set", '\0', true,
+          "K=V[,K=V] with --direct: override settings (fusion/filter/settings.hpp)"}});
     const auto parsed = parser.parse(args);
     if (!parsed) {
         std::fprintf(stderr, "imu-sim replay: %s\n%s", parser.error().c_str(),
@@ -144,8 +146,7 @@ int run(const std::vector<std::string>& args) {
                          mode_name.c_str());
             return 2;
         }
-        return run_through_app(in, options, mode, *parsed->get("output"),
-                               parsed->get("uart-out"));
+        return run_through_app(in, options, mode, *parsed->get("output"), parsed->get("uart-out"));
     }
     if (parsed->has("uart-out") || parsed->has("mode")) {
         std::fprintf(stderr, "imu-sim replay: --uart-out and --mode need the application path "
@@ -167,13 +168,15 @@ int run(const std::vector<std::string>& args) {
         std::fprintf(stderr, "imu-sim replay: %s\n", error.c_str());
         return 1;
     }
-    std::fprintf(stderr, "replay (direct): %zu samples, filter %s, %u rejected\n", result.rows.size(),
-                 imu_sim::filter_name(options.kind), result.rejected);
+    std::fprintf(stderr, "replay (direct): %zu samples, filter %s, %u rejected\n",
+                 result.rows.size(), imu_sim::filter_name(options.kind), result.rejected);
     return 0;
 }
 
 const bool registered =
-    imu_sim::register_command({"replay", "run the firmware application over a trace or CSV, "
-                                         "write the estimate", &run});
+    imu_sim::register_command({"replay",
+                               "run the firmware application over a trace or CSV, "
+                               "write the estimate",
+                               &run});
 
 } // namespace

@@ -12,6 +12,8 @@ presets=(stm32f411-blackpill stm32f103-bluepill
          host host-sanitize host-release)
 if [ $# -gt 0 ]; then
     presets=("$@")
+else
+    bash toolchain/check_format.sh
 fi
 for preset in "${presets[@]}"; do
     echo "==== ${preset}"

@@ -89,7 +89,8 @@ Result<GyroCalibration> calibrate_gyro_bias(D& d, const CalibrationOptions& o = 
     }
     for (unsigned i = 0; i < 3; ++i) {
         if (static_cast<float>(gmax[i] - gmin[i]) / g_lsb > o.max_gyro_spread_dps) {
-            return fail(ErrorCode::Moving, static_cast<std::uint8_t>(addr(Reg::GYRO_XOUT_H) + 2 * i),
+            return fail(ErrorCode::Moving,
+                        static_cast<std::uint8_t>(addr(Reg::GYRO_XOUT_H) + 2 * i),
                         static_cast<std::uint8_t>(MotionReason::GyroSpread));
         }
     }
@@ -107,7 +108,8 @@ Result<GyroCalibration> calibrate_gyro_bias(D& d, const CalibrationOptions& o = 
     for (unsigned i = 0; i < 3; ++i) {
         c.bias_dps[i] = static_cast<float>(gsum[i]) / static_cast<float>(o.samples) / g_lsb;
         const std::int32_t v = old[i] + offset_units_for_dps(c.bias_dps[i]);
-        c.offsets[i] = static_cast<std::int16_t>(v > INT16_MAX ? INT16_MAX : (v < INT16_MIN ? INT16_MIN : v));
+        c.offsets[i] =
+            static_cast<std::int16_t>(v > INT16_MAX ? INT16_MAX : (v < INT16_MIN ? INT16_MIN : v));
     }
     if (const Status s = d.set_gyro_offsets(c.offsets); !s.ok()) {
         return hal::Err<Error>{s.error()};

@@ -18,10 +18,10 @@ inline constexpr std::uint16_t DLPF_GYRO_BANDWIDTH_HZ[7] = {256, 188, 98, 42, 20
 inline constexpr std::uint8_t DLPF_AUTO = 0xFF;
 
 struct InterruptConfig {
-    bool data_ready = false;  ///< INT_ENABLE.DATA_RDY_EN
-    bool active_low = false;  ///< INT_PIN_CFG.INT_LEVEL
-    bool open_drain = false;  ///< INT_PIN_CFG.INT_OPEN
-    bool latched = true;      ///< INT_PIN_CFG.LATCH_INT_EN (else a 50 us pulse)
+    bool data_ready = false;      ///< INT_ENABLE.DATA_RDY_EN
+    bool active_low = false;      ///< INT_PIN_CFG.INT_LEVEL
+    bool open_drain = false;      ///< INT_PIN_CFG.INT_OPEN
+    bool latched = true;          ///< INT_PIN_CFG.LATCH_INT_EN (else a 50 us pulse)
     bool any_read_clears = false; ///< INT_PIN_CFG.INT_RD_CLEAR (else only an INT_STATUS read)
 };
 
@@ -29,16 +29,16 @@ struct Config {
     std::uint8_t address = I2C_ADDRESS_AD0_LOW;
     GyroRange gyro_range = GyroRange::Dps500;
     AccelRange accel_range = AccelRange::G4;
-    std::uint16_t sample_rate_hz = 200;    ///< requested; the achievable rate is reported
-    std::uint8_t dlpf_cfg = DLPF_AUTO;     ///< 0..6, or DLPF_AUTO: bandwidth <= rate / 2
+    std::uint16_t sample_rate_hz = 200; ///< requested; the achievable rate is reported
+    std::uint8_t dlpf_cfg = DLPF_AUTO;  ///< 0..6, or DLPF_AUTO: bandwidth <= rate / 2
     InterruptConfig interrupt{};
-    bool fifo = false;                     ///< FIFO mode (accel + temp + gyro packets)
+    bool fifo = false; ///< FIFO mode (accel + temp + gyro packets)
     AxisRemap remap = AxisRemap::identity();
     AcceptSet accept = AcceptSet::mpu6050_family();
-    std::uint8_t probe_attempts = 5;       ///< WHO_AM_I reads, 10 ms apart
-    std::uint8_t boot_attempts = 5;        ///< whole bring-up retries (ArduPilot: 5)
+    std::uint8_t probe_attempts = 5;          ///< WHO_AM_I reads, 10 ms apart
+    std::uint8_t boot_attempts = 5;           ///< whole bring-up retries (ArduPilot: 5)
     std::uint16_t reinit_after_failures = 10; ///< consecutive failed reads before re-init (PX4)
-    std::uint16_t check_every_reads = 50;  ///< one table entry re-checked every N sample reads
+    std::uint16_t check_every_reads = 50;     ///< one table entry re-checked every N sample reads
 };
 
 /// DLPF_CFG for a rate: the widest bandwidth not above half the sample rate (common practice,
@@ -112,12 +112,12 @@ constexpr RegisterSetting full(Reg reg, std::uint8_t value) {
 constexpr RegisterTable make_register_table(const Config& c) {
     const std::uint8_t dlpf = effective_dlpf(c);
     const InterruptConfig& i = c.interrupt;
-    const auto pin = static_cast<std::uint8_t>(
-        (i.active_low ? int_pin_cfg::INT_LEVEL : 0) | (i.open_drain ? int_pin_cfg::INT_OPEN : 0) |
-        (i.latched ? int_pin_cfg::LATCH_INT_EN : 0) |
-        (i.any_read_clears ? int_pin_cfg::INT_RD_CLEAR : 0));
-    const auto enable = static_cast<std::uint8_t>(
-        (i.data_ready ? int_enable::DATA_RDY_EN : 0) | (c.fifo ? int_enable::FIFO_OFLOW_EN : 0));
+    const auto pin = static_cast<std::uint8_t>((i.active_low ? int_pin_cfg::INT_LEVEL : 0) |
+                                               (i.open_drain ? int_pin_cfg::INT_OPEN : 0) |
+                                               (i.latched ? int_pin_cfg::LATCH_INT_EN : 0) |
+                                               (i.any_read_clears ? int_pin_cfg::INT_RD_CLEAR : 0));
+    const auto enable = static_cast<std::uint8_t>((i.data_ready ? int_enable::DATA_RDY_EN : 0) |
+                                                  (c.fifo ? int_enable::FIFO_OFLOW_EN : 0));
     return RegisterTable{{
         // Awake, PLL with gyro X reference; DEVICE_RESET, SLEEP, CYCLE, TEMP_DIS clear.
         full(Reg::PWR_MGMT_1, pwr_mgmt_1::CLKSEL_PLL_XGYRO),
@@ -149,7 +149,8 @@ static_assert(DEFAULT_TABLE[TABLE_FIRST_CONFIG].reg == Reg::CONFIG &&
               DEFAULT_TABLE[TABLE_LAST_CONFIG].reg == Reg::INT_ENABLE);
 static_assert(DEFAULT_TABLE[TABLE_FIFO_EN].reg == Reg::FIFO_EN &&
               DEFAULT_TABLE[TABLE_USER_CTRL].reg == Reg::USER_CTRL);
-static_assert(DEFAULT_TABLE[2].set == 2 && DEFAULT_TABLE[3].set == 4, "200 Hz: DLPF 2 (98 Hz), div 4");
+static_assert(DEFAULT_TABLE[2].set == 2 && DEFAULT_TABLE[3].set == 4,
+              "200 Hz: DLPF 2 (98 Hz), div 4");
 static_assert(is_valid(Config{}));
 
 } // namespace mpu6050

@@ -39,7 +39,9 @@ constexpr int gyro_full_scale_dps(GyroRange range) {
     return 250 << static_cast<int>(range);
 }
 /// Nominal full scale in g (2, 4, 8, 16).
-constexpr int accel_full_scale_g(AccelRange range) { return 2 << static_cast<int>(range); }
+constexpr int accel_full_scale_g(AccelRange range) {
+    return 2 << static_cast<int>(range);
+}
 
 /// The range whose full scale is `dps` (250/500/1000/2000), or an error.
 constexpr hal::Result<GyroRange, RangeError> gyro_range_from_dps(int dps) {

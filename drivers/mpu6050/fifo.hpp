@@ -27,7 +27,8 @@ template <class D> Status reset_fifo(D& d) {
     if (const Status s = d.io().write(Reg::USER_CTRL, off); !s.ok()) {
         return s;
     }
-    if (const Status s = d.io().write(Reg::USER_CTRL, static_cast<std::uint8_t>(off | user_ctrl::FIFO_RESET));
+    if (const Status s =
+            d.io().write(Reg::USER_CTRL, static_cast<std::uint8_t>(off | user_ctrl::FIFO_RESET));
         !s.ok()) {
         return s;
     }
@@ -35,8 +36,9 @@ template <class D> Status reset_fifo(D& d) {
 }
 
 namespace detail {
-template <class D> Result<std::size_t> fifo_fault(D& d, ErrorCode code, std::uint8_t reg,
-                                                  std::uint8_t value, Sample* out, std::size_t n) {
+template <class D>
+Result<std::size_t> fifo_fault(D& d, ErrorCode code, std::uint8_t reg, std::uint8_t value,
+                               Sample* out, std::size_t n) {
     for (std::size_t i = 0; i < n; ++i) {
         out[i] = Sample{};
     }
@@ -95,7 +97,8 @@ template <class D> Result<std::size_t> read_fifo(D& d, Sample* out, std::size_t 
     const std::int32_t temp_ref = be16(temp_bytes[0], temp_bytes[1]);
     std::size_t done = 0;
     while (done < n) {
-        const std::size_t k = (n - done) < FIFO_PACKETS_PER_BURST ? (n - done) : FIFO_PACKETS_PER_BURST;
+        const std::size_t k =
+            (n - done) < FIFO_PACKETS_PER_BURST ? (n - done) : FIFO_PACKETS_PER_BURST;
         std::uint8_t bytes[MAX_BURST_BYTES];
         if (const Status s = io.read(Reg::FIFO_R_W, bytes, k * FIFO_PACKET_BYTES); !s.ok()) {
             for (std::size_t i = 0; i < done; ++i) {

@@ -280,9 +280,8 @@ template <class Bus, class Clock> class Mpu6050 {
     /// Microseconds between samples at the achieved rate.
     [[nodiscard]] std::uint32_t sample_period_us() const {
         const std::uint8_t dlpf = effective_dlpf(config_);
-        return static_cast<std::uint32_t>(
-            (1'000'000u / gyro_output_rate_hz(dlpf)) *
-            (1u + smplrt_div_for(config_.sample_rate_hz, dlpf)));
+        return static_cast<std::uint32_t>((1'000'000u / gyro_output_rate_hz(dlpf)) *
+                                          (1u + smplrt_div_for(config_.sample_rate_hz, dlpf)));
     }
     /// Counts a failed read; after `reinit_after_failures` in a row the device is re-initialised.
     Error note_failure(const Error& e) {
@@ -313,7 +312,8 @@ template <class Bus, class Clock> class Mpu6050 {
             if (be16(bytes[2 * i], bytes[2 * i + 1]) != offsets_[i]) {
                 ++health_.bad_registers;
                 return fail(ErrorCode::ConfigMismatch,
-                            static_cast<std::uint8_t>(addr(Reg::XG_OFFS_USRH) + 2 * i), bytes[2 * i]);
+                            static_cast<std::uint8_t>(addr(Reg::XG_OFFS_USRH) + 2 * i),
+                            bytes[2 * i]);
             }
         }
         return {};

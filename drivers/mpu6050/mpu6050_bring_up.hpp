@@ -8,7 +8,8 @@ template <class Bus, class Clock> BringUpStep Mpu6050<Bus, Clock>::step() {
     switch (state_) {
     case BringUpState::Idle:
     case BringUpState::Failed: start_bring_up(); return pending(BringUpState::Probe, 0);
-    case BringUpState::Ready: return BringUpStep{BringUpStep::Kind::Done, 0, Error{ErrorCode::NotReady}};
+    case BringUpState::Ready:
+        return BringUpStep{BringUpStep::Kind::Done, 0, Error{ErrorCode::NotReady}};
 
     case BringUpState::Probe: {
         const auto p = probe_once();

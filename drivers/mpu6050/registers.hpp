@@ -61,7 +61,9 @@ enum class Reg : std::uint8_t {
 };
 
 /// The register address as the byte sent on the bus.
-constexpr std::uint8_t addr(Reg reg) { return static_cast<std::uint8_t>(reg); }
+constexpr std::uint8_t addr(Reg reg) {
+    return static_cast<std::uint8_t>(reg);
+}
 
 /// The 14-byte sample block ACCEL_XOUT_H..GYRO_ZOUT_L, read as one burst.
 inline constexpr std::uint8_t SAMPLE_BLOCK_BYTES = 14;

@@ -24,7 +24,8 @@ struct ScaledSample {
 
 /// int16 from two big-endian bytes. The int16 cast keeps the sign on 32-bit int (mpu6050.md).
 constexpr std::int16_t be16(std::uint8_t hi, std::uint8_t lo) {
-    return static_cast<std::int16_t>(static_cast<std::uint16_t>(static_cast<unsigned>(hi) << 8 | lo));
+    return static_cast<std::int16_t>(
+        static_cast<std::uint16_t>(static_cast<unsigned>(hi) << 8 | lo));
 }
 
 /// Decodes `ACCEL_XOUT_H AX_L .. GYRO_ZOUT_H GZ_L`.
@@ -54,8 +55,8 @@ struct AxisRemap {
     /// Determinant of the signed permutation matrix: +1 keeps the frame right-handed.
     [[nodiscard]] constexpr int determinant() const {
         // Parity of the permutation: even for the cyclic shifts of (0,1,2).
-        const bool even = (source[0] == 0 && source[1] == 1) || (source[0] == 1 && source[1] == 2) ||
-                          (source[0] == 2 && source[1] == 0);
+        const bool even = (source[0] == 0 && source[1] == 1) ||
+                          (source[0] == 1 && source[1] == 2) || (source[0] == 2 && source[1] == 0);
         int d = even ? 1 : -1;
         for (const bool n : negate) {
             d = n ? -d : d;
@@ -63,7 +64,9 @@ struct AxisRemap {
         return d;
     }
     /// Valid for a board mounting: a proper rotation (permutation, determinant +1).
-    [[nodiscard]] constexpr bool is_rotation() const { return is_permutation() && determinant() == 1; }
+    [[nodiscard]] constexpr bool is_rotation() const {
+        return is_permutation() && determinant() == 1;
+    }
 
     constexpr void apply(const std::int16_t (&in)[3], std::int16_t (&out)[3]) const {
         for (unsigned i = 0; i < 3; ++i) {
@@ -87,7 +90,8 @@ constexpr ScaledSample to_si(const RawSample& s, AccelRange accel, GyroRange gyr
         out.accel_g[i] = accel_g(s.accel[i], accel);
         out.gyro_rad_s[i] = gyro_rad_s(s.gyro[i], gyro);
     }
-    out.temp_c = mpu6500_temperature ? temperature_c_mpu6500(s.temp) : temperature_c_mpu6050(s.temp);
+    out.temp_c =
+        mpu6500_temperature ? temperature_c_mpu6500(s.temp) : temperature_c_mpu6050(s.temp);
     return out;
 }
 

@@ -74,7 +74,8 @@ constexpr bool within_trim(float response, float trim) {
 }
 
 namespace detail {
-template <class D> Result<bool> self_test_average(D& d, std::uint16_t n, float (&accel)[3], float (&gyro)[3]) {
+template <class D>
+Result<bool> self_test_average(D& d, std::uint16_t n, float (&accel)[3], float (&gyro)[3]) {
     std::int32_t sa[3] = {0, 0, 0};
     std::int32_t sg[3] = {0, 0, 0};
     for (std::uint16_t k = 0; k < n; ++k) {

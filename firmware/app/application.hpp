@@ -21,19 +21,19 @@ namespace app {
 struct AppSettings {
     mpu6050::Config sensor{};
     protocol::OutputMode mode = protocol::OutputMode::Binary;
-    std::uint32_t divider = 1;          ///< send every N-th sample
-    std::uint32_t baud = 115200;        ///< the divider is raised until the output fits
+    std::uint32_t divider = 1;   ///< send every N-th sample
+    std::uint32_t baud = 115200; ///< the divider is raised until the output fits
     protocol::TextOptions text{};
     std::uint8_t bring_up_attempts = 4; ///< driver.init() calls, back-off 100 ms doubling
     bool announce = true;               ///< status lines (sensor found, errors) on the UART
 };
 
 struct AppCounters {
-    std::uint32_t samples = 0;       ///< samples read and given to the filter
-    std::uint32_t read_errors = 0;   ///< reads that yielded no sample (the driver says why)
-    std::uint32_t missed = 0;        ///< samples lost between reads, from the sample times
-    std::uint32_t outputs = 0;       ///< output frames or lines written
-    std::uint32_t commands = 0;      ///< command lines executed
+    std::uint32_t samples = 0;     ///< samples read and given to the filter
+    std::uint32_t read_errors = 0; ///< reads that yielded no sample (the driver says why)
+    std::uint32_t missed = 0;      ///< samples lost between reads, from the sample times
+    std::uint32_t outputs = 0;     ///< output frames or lines written
+    std::uint32_t commands = 0;    ///< command lines executed
     std::uint32_t command_errors = 0;
 };
 
@@ -92,8 +92,8 @@ template <class Bus, class Clock, class Uart, class Filters> class Application {
         const auto read = sensor_.read();
         if (!read.ok()) {
             ++counters_.read_errors;
-            pending_flags_ = static_cast<std::uint8_t>(pending_flags_ |
-                                                       protocol::status::kSensorError);
+            pending_flags_ =
+                static_cast<std::uint8_t>(pending_flags_ | protocol::status::kSensorError);
             return mpu6050::Status{hal::Err<mpu6050::Error>{read.error()}};
         }
         const mpu6050::Sample& s = read.value();
@@ -104,8 +104,8 @@ template <class Bus, class Clock, class Uart, class Filters> class Application {
             const std::uint32_t missed = missed_between(dt_us, period_us_);
             if (missed != 0U) {
                 counters_.missed += missed;
-                pending_flags_ = static_cast<std::uint8_t>(pending_flags_ |
-                                                           protocol::status::kSamplesMissed);
+                pending_flags_ =
+                    static_cast<std::uint8_t>(pending_flags_ | protocol::status::kSamplesMissed);
             }
         }
         have_last_ = true;
@@ -249,8 +249,8 @@ template <class Bus, class Clock, class Uart, class Filters> class Application {
     }
 
     void send(std::uint64_t t_us) {
-        const protocol::Sample sample = filters_.output(
-            sequence_++, static_cast<std::uint32_t>(t_us), pending_flags_);
+        const protocol::Sample sample =
+            filters_.output(sequence_++, static_cast<std::uint32_t>(t_us), pending_flags_);
         pending_flags_ = 0;
         std::uint8_t bytes[protocol::kMaxOutputBytes] = {};
         protocol::EulerDeg euler{};

@@ -31,7 +31,9 @@ void start_free_running_systick() {
     hal::mmio::reg32(SYST_CSR) = 0x5U; // ENABLE | CLKSOURCE = processor clock
 }
 
-inline std::uint32_t systick_now() { return hal::mmio::reg32(SYST_CVR); }
+inline std::uint32_t systick_now() {
+    return hal::mmio::reg32(SYST_CVR);
+}
 
 /// Core clock ticks to instructions: ticks / (f_core * 1024 ns), rounded.
 std::uint32_t to_instructions(std::uint32_t ticks) {
@@ -54,7 +56,9 @@ struct Stats {
     }
 };
 
-extern "C" __attribute__((noinline)) void bench_empty() { __asm volatile(""); }
+extern "C" __attribute__((noinline)) void bench_empty() {
+    __asm volatile("");
+}
 
 /// Ticks of one call of fn(args...), measured between two counter reads.
 template <class Fn, class... Args> std::uint32_t ticks_of(Fn fn, Args&... args) {

@@ -16,7 +16,7 @@
 namespace {
 
 volatile std::uint32_t g_data_probe = 0xC0FFEE42U; // in .data: must arrive copied from flash
-volatile std::uint32_t g_bss_probe;                 // in .bss: must arrive zeroed
+volatile std::uint32_t g_bss_probe;                // in .bss: must arrive zeroed
 volatile std::uint32_t g_ctor_source = 7U;
 std::uint32_t g_ctor_probe = 0;
 
@@ -40,8 +40,8 @@ void check(const char* name, bool ok) {
 
 bool fpu_works() {
 #if defined(__ARM_FP)
-    const bool enabled = (hal::mmio::reg32(hal::cortex_m::SCB_CPACR) & (0xFU << 20)) ==
-                         (0xFU << 20);
+    const bool enabled =
+        (hal::mmio::reg32(hal::cortex_m::SCB_CPACR) & (0xFU << 20)) == (0xFU << 20);
     volatile float a = 1.5F;
     volatile float b = 2.25F;
     const float product = a * b;

@@ -101,8 +101,8 @@ class FloatFilters {
     /// The quaternion for the wire (Q30, rounded and clamped) with the filter's status flags.
     [[nodiscard]] protocol::Sample output(std::uint32_t sequence, std::uint32_t time_us,
                                           std::uint8_t flags) const {
-        const auto& q = choice_ == FilterChoice::Classic ? classic_.quaternion()
-                                                         : robust_.quaternion();
+        const auto& q =
+            choice_ == FilterChoice::Classic ? classic_.quaternion() : robust_.quaternion();
         const auto f = choice_ == FilterChoice::Classic ? classic_.flags() : robust_.flags();
         return protocol::make_sample(sequence, time_us, q.w, q.x, q.y, q.z,
                                      static_cast<std::uint8_t>(flags | protocol_flags(f)));
@@ -114,8 +114,8 @@ class FloatFilters {
     /// Euler angles of the current estimate in degrees (fusion/euler.hpp conventions).
     [[nodiscard]] protocol::EulerDeg euler_deg(fusion::EulerSequence seq,
                                                fusion::EulerConvention convention) const {
-        const auto& q = choice_ == FilterChoice::Classic ? classic_.quaternion()
-                                                         : robust_.quaternion();
+        const auto& q =
+            choice_ == FilterChoice::Classic ? classic_.quaternion() : robust_.quaternion();
         const auto e = fusion::to_euler(seq, convention, q).angles;
         constexpr float deg = 57.295779513082321f;
         return protocol::EulerDeg{e.first * deg, e.second * deg, e.third * deg};
@@ -174,10 +174,12 @@ class FixedFilters {
 
     [[nodiscard]] protocol::Sample output(std::uint32_t sequence, std::uint32_t time_us,
                                           std::uint8_t flags) const {
-        const auto& q = choice_ == FilterChoice::ClassicFixed ? classic_.quaternion()
-                                                              : robust_.quaternion();
+        const auto& q =
+            choice_ == FilterChoice::ClassicFixed ? classic_.quaternion() : robust_.quaternion();
         const auto f = choice_ == FilterChoice::ClassicFixed ? classic_.flags() : robust_.flags();
-        protocol::Sample s{sequence, time_us, {to_q30(q.w), to_q30(q.x), to_q30(q.y), to_q30(q.z)},
+        protocol::Sample s{sequence,
+                           time_us,
+                           {to_q30(q.w), to_q30(q.x), to_q30(q.y), to_q30(q.z)},
                            static_cast<std::uint8_t>(flags | protocol_flags(f))};
         return s;
     }

@@ -2,19 +2,17 @@
 // The few scalar operations the filter templates need beyond + - * and comparisons, for float and
 // for the fixed-point fusion::fixed::Q<F>. The filter code is written once over T and calls only
 // these, so the float and fixed variants run the same algorithm (house style: one template).
-//   constant(v)            compile-time constant (fixed: rounded at compile time, no run-time float)
-//   sq3 / sq4              squared norm as Norm2 (float; fixed: the exact uint64 sum of raw^2)
-//   below(n2, limit2)      n2 < limit2; false for NaN/inf (float); always true for fixed point
-//   positive(n2)           n2 > 0
-//   usable(n2)             0 < n2 < 1e30 (float: false for NaN and inf); fixed: n2 != 0
-//   nonzero(n2)            !(n2 <= 0): zero vector test that lets NaN through to usable()
-//   inv_norm(n2, k)        k / sqrt(n2) as InvNorm (k > 0 a gain folded into the normalisation)
-//   apply(c, r)            c * r: one component scaled by an InvNorm
-//   bound<B>(v)            fixed: saturate to B bits (explicit input saturation); float: v
-//   dot2 / dot3            a b + c d (+ e f); fixed point rounds once
-//   half(v)                v / 2 (fixed: a rounded shift instead of a multiply)
-//   norm2_constant(v)      a squared-norm threshold in Norm2 units
-//   normalize3             scale to unit length; false (values unchanged) for the zero vector
+//   constant(v)            compile-time constant (fixed: rounded at compile time, no run-time
+//   float) sq3 / sq4              squared norm as Norm2 (float; fixed: the exact uint64 sum of
+//   raw^2) below(n2, limit2)      n2 < limit2; false for NaN/inf (float); always true for fixed
+//   point positive(n2)           n2 > 0 usable(n2)             0 < n2 < 1e30 (float: false for NaN
+//   and inf); fixed: n2 != 0 nonzero(n2)            !(n2 <= 0): zero vector test that lets NaN
+//   through to usable() inv_norm(n2, k)        k / sqrt(n2) as InvNorm (k > 0 a gain folded into
+//   the normalisation) apply(c, r)            c * r: one component scaled by an InvNorm bound<B>(v)
+//   fixed: saturate to B bits (explicit input saturation); float: v dot2 / dot3            a b + c
+//   d (+ e f); fixed point rounds once half(v)                v / 2 (fixed: a rounded shift instead
+//   of a multiply) norm2_constant(v)      a squared-norm threshold in Norm2 units normalize3 scale
+//   to unit length; false (values unchanged) for the zero vector
 // Exact square root for float (std::sqrt: vsqrt.f32 on the M4F with -fno-math-errno); fixed point
 // uses the integer inverse square root of fusion/fixed/inv_sqrt.hpp on the exact int64 sum of
 // squares, so small vectors (a converged gradient of 1e-4) keep full precision.
@@ -25,14 +23,11 @@
 #include "fusion/fixed/inv_sqrt.hpp"
 #include "fusion/fixed/q.hpp"
 
-
 namespace fusion::filter {
 
-template <class T>
-struct Arith;
+template <class T> struct Arith;
 
-template <>
-struct Arith<float> {
+template <> struct Arith<float> {
     using Norm2 = float;
     using InvNorm = float;
     using InvNormScaled = float;
@@ -53,8 +48,7 @@ struct Arith<float> {
     static FUSION_INLINE float inv_norm(float n2, float k = 1.0f) { return k / std::sqrt(n2); }
     static FUSION_INLINE float apply(float c, float r) { return c * r; }
     /// Input bounding for fixed point; float keeps its values (its guard rejects instead).
-    template <int B>
-    static FUSION_INLINE float bound(float v) { return v; }
+    template <int B> static FUSION_INLINE float bound(float v) { return v; }
     static constexpr bool bounds_inputs = false;
     static FUSION_INLINE float half(float v) { return v * 0.5f; }
     static FUSION_INLINE float dot2(float a, float b, float c, float d) { return a * b + c * d; }
@@ -77,8 +71,7 @@ struct Arith<float> {
     }
 };
 
-template <int F>
-struct Arith<fixed::Q<F>> {
+template <int F> struct Arith<fixed::Q<F>> {
     using Q = fixed::Q<F>;
     using Norm2 = std::uint64_t; ///< sum of raw^2 = |v|^2 * 2^(2F), exact
     static constexpr Q constant(double v) { return Q::from_double(v); }
@@ -88,23 +81,23 @@ struct Arith<fixed::Q<F>> {
     static FUSION_INLINE std::uint64_t square(Q v) {
         return static_cast<std::uint64_t>(fixed::detail::smul64(v.raw(), v.raw())); // <= 2^62
     }
-    static FUSION_INLINE std::uint64_t sq3(Q x, Q y, Q z) { return square(x) + square(y) + square(z); }
+    static FUSION_INLINE std::uint64_t sq3(Q x, Q y, Q z) {
+        return square(x) + square(y) + square(z);
+    }
     /// Four squares of at most 2^62 each: only four saturated INT32_MIN components reach 2^64
     /// and wrap to 0, which the callers treat as the zero vector (no correction, no NaN).
     static FUSION_INLINE std::uint64_t sq4(Q w, Q x, Q y, Q z) {
         return square(w) + square(x) + square(y) + square(z);
     }
     /// Explicit saturation at the filter's entry: v clamped to [-limit, limit].
-    template <int B>
-    static FUSION_INLINE Q bound(Q v) { return v.template saturated_bits<B>(); }
+    template <int B> static FUSION_INLINE Q bound(Q v) { return v.template saturated_bits<B>(); }
     static constexpr bool bounds_inputs = true;
     /// v / 2 rounded to nearest (half up): one add and one shift.
-    static FUSION_INLINE Q half(Q v) {
-        return Q::from_raw((v.raw() >> 1) + (v.raw() & 1));
-    }
+    static FUSION_INLINE Q half(Q v) { return Q::from_raw((v.raw() >> 1) + (v.raw() & 1)); }
     /// a b + c d with one rounding (int64 accumulation: smull + smlal on the M3).
     static FUSION_INLINE Q dot2(Q a, Q b, Q c, Q d) {
-        const std::int64_t p = fixed::detail::smul64(a.raw(), b.raw()) + fixed::detail::smul64(c.raw(), d.raw());
+        const std::int64_t p =
+            fixed::detail::smul64(a.raw(), b.raw()) + fixed::detail::smul64(c.raw(), d.raw());
         return Q::from_raw(static_cast<std::int32_t>(fixed::detail::round_shift(p, F)));
     }
     static FUSION_INLINE Q dot3(Q a, Q b, Q c, Q d, Q e, Q f) {
@@ -116,7 +109,8 @@ struct Arith<fixed::Q<F>> {
     /// A squared-norm threshold (value v, e.g. (2 deg/s)^2 in rad^2/s^2) in Norm2 units.
     static constexpr std::uint64_t norm2_constant(double v) {
         return static_cast<std::uint64_t>(v * static_cast<double>(std::uint64_t{1} << F) *
-                                              static_cast<double>(std::uint64_t{1} << F) + 0.5);
+                                              static_cast<double>(std::uint64_t{1} << F) +
+                                          0.5);
     }
     /// Largest dt accepted: keeps w dt / 2 <= 20 for the bounded gyro (headroom, classic.hpp).
     static constexpr float dt_limit = 0.5f;
@@ -151,8 +145,10 @@ struct Arith<fixed::Q<F>> {
     }
     static FUSION_INLINE Q apply(Q c, InvNorm inv) {
         constexpr int shift = 61 - F;
-        const std::int32_t cp = static_cast<std::int32_t>(static_cast<std::uint32_t>(c.raw()) << inv.pre);
-        const std::int64_t p = fixed::detail::smul64(cp, static_cast<std::int32_t>(inv.r)); // r < 2^31
+        const std::int32_t cp =
+            static_cast<std::int32_t>(static_cast<std::uint32_t>(c.raw()) << inv.pre);
+        const std::int64_t p =
+            fixed::detail::smul64(cp, static_cast<std::int32_t>(inv.r)); // r < 2^31
         return Q::from_raw(static_cast<std::int32_t>(fixed::detail::round_shift(p, shift)));
     }
     static FUSION_INLINE bool normalize3(Q& x, Q& y, Q& z) {

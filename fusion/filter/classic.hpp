@@ -8,8 +8,7 @@
 
 namespace fusion::filter {
 
-template <class T>
-class Classic : public FilterBase<T> {
+template <class T> class Classic : public FilterBase<T> {
     using A = Arith<T>;
 
   public:
@@ -95,7 +94,7 @@ class Classic : public FilterBase<T> {
 };
 
 template <class T>
-constexpr typename Classic<T>::Coefficients Classic<T>::default_coefficients =
-    Classic<T>::coefficients(ClassicSettings{});
+constexpr typename Classic<T>::Coefficients
+    Classic<T>::default_coefficients = Classic<T>::coefficients(ClassicSettings{});
 
 } // namespace fusion::filter

@@ -19,14 +19,13 @@ enum class UpdateResult : std::uint8_t {
 
 /// Internal flags (x-io Fusion's shape).
 struct Flags {
-    bool initialising = true; ///< no sample accepted yet, or the start-up gain ramp is active
-    bool at_rest = false;     ///< rest detector: bias being learnt from the gyro mean
-    bool recovering = false;  ///< gyro over-range recovery: start-up gain in use
+    bool initialising = true;    ///< no sample accepted yet, or the start-up gain ramp is active
+    bool at_rest = false;        ///< rest detector: bias being learnt from the gyro mean
+    bool recovering = false;     ///< gyro over-range recovery: start-up gain in use
     bool accel_rejected = false; ///< the last sample's accelerometer was rejected
 };
 
-template <class T>
-class FilterBase {
+template <class T> class FilterBase {
   public:
     using Scalar = T;
     using A = Arith<T>;
@@ -71,8 +70,7 @@ class FilterBase {
     /// [-32, 32) g (30 bits). One SSAT each on the M3. (Float: the input itself, by reference.)
     static FUSION_INLINE decltype(auto) bound_gyro(const Vec3<T>& v) { return bound3<31>(v); }
     static FUSION_INLINE decltype(auto) bound_accel(const Vec3<T>& v) { return bound3<30>(v); }
-    template <int B>
-    static FUSION_INLINE decltype(auto) bound3(const Vec3<T>& v) {
+    template <int B> static FUSION_INLINE decltype(auto) bound3(const Vec3<T>& v) {
         if constexpr (A::bounds_inputs) {
             return Vec3<T>{A::template bound<B>(v.x), A::template bound<B>(v.y),
                            A::template bound<B>(v.z)};

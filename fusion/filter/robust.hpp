@@ -21,8 +21,7 @@
 
 namespace fusion::filter {
 
-template <class T>
-class Robust : public FilterBase<T> {
+template <class T> class Robust : public FilterBase<T> {
     using A = Arith<T>;
 
   public:
@@ -30,13 +29,13 @@ class Robust : public FilterBase<T> {
     /// Settings converted to T once (constexpr: for fixed point, at compile time).
     struct Coefficients {
         T beta, max_dt;
-        T inv_accel_tau;            ///< 1 / accel_tau_s; 0 = raw accelerometer as reference
+        T inv_accel_tau; ///< 1 / accel_tau_s; 0 = raw accelerometer as reference
         T startup_gain, startup_time, startup_slope; ///< slope = (gain - beta) / time
         T zeta;
         typename A::Norm2 rest_dev2, rest_max2, rest_acc2;
         T rest_time, inv_rest_lpf_tau, inv_rest_bias_tau;
         typename A::Norm2 reject_lo2, reject_hi2; ///< (1 -+ accel_reject_g)^2
-        T gyro_limit, recovery_time; ///< gyro_limit = 0: off
+        T gyro_limit, recovery_time;              ///< gyro_limit = 0: off
         bool init_from_accel, rest_bias, reject;
     };
     static constexpr Coefficients coefficients(const Settings& s) {
@@ -155,9 +154,9 @@ class Robust : public FilterBase<T> {
 
     /// Start-up ramp (and over-range recovery): gain - slope * elapsed, down to beta.
     FUSION_INLINE T gain_now(const Vec3<T>& g, T dt) {
-        if (c_.gyro_limit > T(0) && (c_.gyro_limit < g.x || g.x < -c_.gyro_limit ||
-                                     c_.gyro_limit < g.y || g.y < -c_.gyro_limit ||
-                                     c_.gyro_limit < g.z || g.z < -c_.gyro_limit)) {
+        if (c_.gyro_limit > T(0) &&
+            (c_.gyro_limit < g.x || g.x < -c_.gyro_limit || c_.gyro_limit < g.y ||
+             g.y < -c_.gyro_limit || c_.gyro_limit < g.z || g.z < -c_.gyro_limit)) {
             recovery_left_ = c_.recovery_time;
         }
         flags_.recovering = recovery_left_ > T(0);
@@ -219,7 +218,8 @@ class Robust : public FilterBase<T> {
             return;
         }
         flags_.at_rest = true;
-        bias_ = this->template bound3<29>(bias_ + (gyro_mean_ - bias_) * (dt * c_.inv_rest_bias_tau));
+        bias_ =
+            this->template bound3<29>(bias_ + (gyro_mean_ - bias_) * (dt * c_.inv_rest_bias_tau));
     }
 
     /// Madgwick 2010 eq. 47-48: w_eps = 2 q* (x) s_hat (vector part), bias += zeta w_eps dt,
@@ -244,7 +244,7 @@ class Robust : public FilterBase<T> {
 };
 
 template <class T>
-constexpr typename Robust<T>::Coefficients Robust<T>::default_coefficients =
-    Robust<T>::coefficients(RobustSettings{});
+constexpr typename Robust<T>::Coefficients
+    Robust<T>::default_coefficients = Robust<T>::coefficients(RobustSettings{});
 
 } // namespace fusion::filter

@@ -8,14 +8,14 @@ namespace fusion::filter {
 
 enum class SettingsError : std::uint8_t {
     ok,
-    beta_out_of_range,          ///< beta must be in [0, 10] rad/s
-    max_dt_out_of_range,        ///< max_dt_s must be in (0, 100] s
-    accel_tau_out_of_range,     ///< accel_tau_s must be 0 (off) or in [0.01, 100] s
-    startup_out_of_range,       ///< startup_gain in [0, 10], startup_time_s in [0, 60] s
-    zeta_out_of_range,          ///< zeta must be in [0, 1] rad/s^2
-    rest_out_of_range,          ///< rest thresholds > 0 and times in (0, 600] s
-    gyro_range_out_of_range,    ///< gyro_range_dps must be 0 (off) or in [100, 5000] deg/s
-    accel_reject_out_of_range,  ///< accel_reject_g must be 0 (off) or in (0, 16] g
+    beta_out_of_range,         ///< beta must be in [0, 10] rad/s
+    max_dt_out_of_range,       ///< max_dt_s must be in (0, 100] s
+    accel_tau_out_of_range,    ///< accel_tau_s must be 0 (off) or in [0.01, 100] s
+    startup_out_of_range,      ///< startup_gain in [0, 10], startup_time_s in [0, 60] s
+    zeta_out_of_range,         ///< zeta must be in [0, 1] rad/s^2
+    rest_out_of_range,         ///< rest thresholds > 0 and times in (0, 600] s
+    gyro_range_out_of_range,   ///< gyro_range_dps must be 0 (off) or in [100, 5000] deg/s
+    accel_reject_out_of_range, ///< accel_reject_g must be 0 (off) or in (0, 16] g
 };
 
 /// Human-readable name of a settings error.
@@ -25,25 +25,29 @@ constexpr const char* to_string(SettingsError e) {
     case SettingsError::beta_out_of_range: return "beta must be in [0, 10] rad/s";
     case SettingsError::max_dt_out_of_range: return "max_dt_s must be in (0, 100] s";
     case SettingsError::accel_tau_out_of_range: return "accel_tau_s must be 0 or in [0.01, 100] s";
-    case SettingsError::startup_out_of_range: return "startup_gain in [0, 10], startup_time_s in [0, 60] s";
+    case SettingsError::startup_out_of_range:
+        return "startup_gain in [0, 10], startup_time_s in [0, 60] s";
     case SettingsError::zeta_out_of_range: return "zeta must be in [0, 1] rad/s^2";
-    case SettingsError::rest_out_of_range: return "rest thresholds must be > 0, times in (0, 600] s";
-    case SettingsError::gyro_range_out_of_range: return "gyro_range_dps must be 0 or in [100, 5000]";
-    case SettingsError::accel_reject_out_of_range: return "accel_reject_g must be 0 or in (0, 16] g";
+    case SettingsError::rest_out_of_range:
+        return "rest thresholds must be > 0, times in (0, 600] s";
+    case SettingsError::gyro_range_out_of_range:
+        return "gyro_range_dps must be 0 or in [100, 5000]";
+    case SettingsError::accel_reject_out_of_range:
+        return "accel_reject_g must be 0 or in (0, 16] g";
     }
     return "unknown";
 }
 
 /// Classic Madgwick (2010): the gain and the start.
 struct ClassicSettings {
-    float beta = 0.033f;          ///< gradient-descent gain beta (Madgwick's unit: rad/s)
-    bool init_from_accel = true;  ///< first sample with |a| > 0 sets the inclination (heading 0)
-    float max_dt_s = 1.0f;        ///< samples with dt_s above this are rejected (and counted)
+    float beta = 0.033f;         ///< gradient-descent gain beta (Madgwick's unit: rad/s)
+    bool init_from_accel = true; ///< first sample with |a| > 0 sets the inclination (heading 0)
+    float max_dt_s = 1.0f;       ///< samples with dt_s above this are rejected (and counted)
 };
 
 /// The robust variant: the classic core plus switchable parts (0 / false = off).
 struct RobustSettings {
-    float beta = 0.033f;          ///< gain of the gradient step on the filtered reference, rad/s
+    float beta = 0.033f; ///< gain of the gradient step on the filtered reference, rad/s
     bool init_from_accel = true;
     float max_dt_s = 1.0f;
     /// Time constant of the accelerometer low-pass in the gyro-integrated (almost inertial) frame
@@ -73,9 +77,13 @@ struct RobustSettings {
     float recovery_time_s = 1.0f;
 };
 
-constexpr bool in_range(float v, float lo, float hi) { return v >= lo && v <= hi; }
+constexpr bool in_range(float v, float lo, float hi) {
+    return v >= lo && v <= hi;
+}
 /// Exactly zero (the 'off' value of a setting); false for NaN.
-constexpr bool is_off(float v) { return v >= 0.0f && v <= 0.0f; }
+constexpr bool is_off(float v) {
+    return v >= 0.0f && v <= 0.0f;
+}
 
 constexpr SettingsError validate(const ClassicSettings& s) {
     if (!in_range(s.beta, 0.0f, 10.0f)) {
@@ -101,10 +109,10 @@ constexpr SettingsError validate(const RobustSettings& s) {
     if (!in_range(s.zeta, 0.0f, 1.0f)) {
         return SettingsError::zeta_out_of_range;
     }
-    if (s.rest_bias && !(s.rest_gyro_dev_dps > 0.0f && s.rest_gyro_max_dps > 0.0f &&
-                         s.rest_accel_g > 0.0f && in_range(s.rest_time_s, 0.001f, 600.0f) &&
-                         in_range(s.rest_lpf_tau_s, 0.001f, 600.0f) &&
-                         in_range(s.rest_bias_tau_s, 0.001f, 600.0f))) {
+    if (s.rest_bias &&
+        !(s.rest_gyro_dev_dps > 0.0f && s.rest_gyro_max_dps > 0.0f && s.rest_accel_g > 0.0f &&
+          in_range(s.rest_time_s, 0.001f, 600.0f) && in_range(s.rest_lpf_tau_s, 0.001f, 600.0f) &&
+          in_range(s.rest_bias_tau_s, 0.001f, 600.0f))) {
         return SettingsError::rest_out_of_range;
     }
     if (!(is_off(s.gyro_range_dps) || in_range(s.gyro_range_dps, 100.0f, 5000.0f)) ||

@@ -83,13 +83,13 @@ FUSION_INLINE constexpr Rsqrt inv_sqrt_u64(std::uint64_t n) {
         return {0, 0};
     }
     const int e = detail::leading_zeros64(n) & ~1;
-    const std::uint64_t m = n << e;                                    // [2^62, 2^64)
-    const std::uint32_t m31 = static_cast<std::uint32_t>(m >> 33);     // m in Q0.31
-    const std::size_t i = static_cast<std::size_t>(m >> 57) - 32;           // top 7 bits: 32..127
+    const std::uint64_t m = n << e;                                           // [2^62, 2^64)
+    const std::uint32_t m31 = static_cast<std::uint32_t>(m >> 33);            // m in Q0.31
+    const std::size_t i = static_cast<std::size_t>(m >> 57) - 32;             // top 7 bits: 32..127
     const std::uint32_t frac = static_cast<std::uint32_t>(m >> 41) & 0xFFFFu; // next 16 bits
     const std::uint32_t r0 = detail::rsqrt_table.r[i];
-    const std::uint32_t d = (r0 - detail::rsqrt_table.r[i + 1]) >> 10;      // < 2^15
-    std::uint32_t r = r0 - ((d * frac) >> 6);                                // d frac < 2^31
+    const std::uint32_t d = (r0 - detail::rsqrt_table.r[i + 1]) >> 10; // < 2^15
+    std::uint32_t r = r0 - ((d * frac) >> 6);                          // d frac < 2^31
     const std::uint32_t r2 = static_cast<std::uint32_t>(detail::umul64(r, r) >> 31);     // Q29
     const std::uint32_t mr2 = static_cast<std::uint32_t>(detail::umul64(m31, r2) >> 30); // Q30
     const std::uint32_t t = (std::uint32_t{3} << 30) - mr2;

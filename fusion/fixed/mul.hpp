@@ -27,15 +27,21 @@ FUSION_INLINE constexpr std::uint64_t umul32x32_parts(std::uint32_t a, std::uint
 
 FUSION_INLINE constexpr std::int64_t smul32x32_parts(std::int32_t a, std::int32_t b) {
     const bool negative = (a < 0) != (b < 0);
-    const std::uint32_t ua = a < 0 ? 0u - static_cast<std::uint32_t>(a) : static_cast<std::uint32_t>(a);
-    const std::uint32_t ub = b < 0 ? 0u - static_cast<std::uint32_t>(b) : static_cast<std::uint32_t>(b);
+    const std::uint32_t ua =
+        a < 0 ? 0u - static_cast<std::uint32_t>(a) : static_cast<std::uint32_t>(a);
+    const std::uint32_t ub =
+        b < 0 ? 0u - static_cast<std::uint32_t>(b) : static_cast<std::uint32_t>(b);
     const std::uint64_t p = umul32x32_parts(ua, ub); // <= 2^62
     return negative ? -static_cast<std::int64_t>(p) : static_cast<std::int64_t>(p);
 }
 
 #if defined(__ARM_ARCH_6M__) || defined(FUSION_FIXED_PORTABLE_MUL)
-FUSION_INLINE constexpr std::int64_t smul64(std::int32_t a, std::int32_t b) { return smul32x32_parts(a, b); }
-FUSION_INLINE constexpr std::uint64_t umul64(std::uint32_t a, std::uint32_t b) { return umul32x32_parts(a, b); }
+FUSION_INLINE constexpr std::int64_t smul64(std::int32_t a, std::int32_t b) {
+    return smul32x32_parts(a, b);
+}
+FUSION_INLINE constexpr std::uint64_t umul64(std::uint32_t a, std::uint32_t b) {
+    return umul32x32_parts(a, b);
+}
 #else
 FUSION_INLINE constexpr std::int64_t smul64(std::int32_t a, std::int32_t b) {
     return static_cast<std::int64_t>(a) * b;

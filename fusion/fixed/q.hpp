@@ -9,7 +9,8 @@
 //   arithmetic shift rounds half up, the usual DSP choice).
 // - No float anywhere at run time. from_double() is for constants evaluated at compile time
 //   (constexpr) and for host-side conversion; it must not be called at run time on the target.
-// Right shifts of negative values are arithmetic (GCC/Clang documented behaviour, C++20 mandates it).
+// Right shifts of negative values are arithmetic (GCC/Clang documented behaviour, C++20 mandates
+// it).
 #include <cstdint>
 
 #include "fusion/fixed/inline.hpp"
@@ -27,8 +28,7 @@ FUSION_INLINE constexpr std::int64_t round_shift(std::int64_t v, int s) {
 }
 } // namespace detail
 
-template <int F>
-class Q {
+template <int F> class Q {
     static_assert(F >= 1 && F <= 30, "Q<F>: 1 <= F <= 30 fraction bits");
 
   public:
@@ -36,7 +36,8 @@ class Q {
 
     constexpr Q() = default;
     /// The integer value v (saturated): Q<24>(2) is 2.0.
-    explicit constexpr Q(int v) : raw_(detail::saturate32(static_cast<std::int64_t>(v) * (std::int64_t{1} << F))) {}
+    explicit constexpr Q(int v)
+        : raw_(detail::saturate32(static_cast<std::int64_t>(v) * (std::int64_t{1} << F))) {}
 
     static constexpr Q from_raw(std::int32_t raw) {
         Q q;
@@ -64,10 +65,10 @@ class Q {
     constexpr std::int32_t raw() const { return raw_; }
 
     /// The same value in G fraction bits (rounded to nearest, saturated).
-    template <int G>
-    constexpr Q<G> requantize() const {
+    template <int G> constexpr Q<G> requantize() const {
         if constexpr (G >= F) {
-            return Q<G>::from_raw(detail::saturate32(static_cast<std::int64_t>(raw_) * (std::int64_t{1} << (G - F))));
+            return Q<G>::from_raw(
+                detail::saturate32(static_cast<std::int64_t>(raw_) * (std::int64_t{1} << (G - F))));
         } else {
             return Q<G>::from_raw(detail::saturate32(detail::round_shift(raw_, F - G)));
         }
@@ -91,8 +92,8 @@ class Q {
     /// Product rounded to nearest (int64 intermediate), low 32 bits kept (wraps if out of range).
     friend FUSION_INLINE constexpr Q operator*(Q a, Q b) {
         const std::int64_t p = detail::round_shift(detail::smul64(a.raw_, b.raw_), F);
-        return from_raw(static_cast<std::int32_t>(static_cast<std::uint32_t>(
-            static_cast<std::uint64_t>(p) & 0xFFFFFFFFu)));
+        return from_raw(static_cast<std::int32_t>(
+            static_cast<std::uint32_t>(static_cast<std::uint64_t>(p) & 0xFFFFFFFFu)));
     }
     FUSION_INLINE constexpr Q& operator+=(Q b) { return *this = *this + b; }
     FUSION_INLINE constexpr Q& operator-=(Q b) { return *this = *this - b; }
@@ -105,15 +106,15 @@ class Q {
     friend constexpr Q sat_sub(Q a, Q b) {
         return from_raw(detail::saturate32(static_cast<std::int64_t>(a.raw_) - b.raw_));
     }
-    friend constexpr Q sat_neg(Q a) { return from_raw(detail::saturate32(-static_cast<std::int64_t>(a.raw_))); }
+    friend constexpr Q sat_neg(Q a) {
+        return from_raw(detail::saturate32(-static_cast<std::int64_t>(a.raw_)));
+    }
     friend constexpr Q sat_mul(Q a, Q b) {
-        return from_raw(detail::saturate32(
-            detail::round_shift(detail::smul64(a.raw_, b.raw_), F)));
+        return from_raw(detail::saturate32(detail::round_shift(detail::smul64(a.raw_, b.raw_), F)));
     }
     /// This value limited to [-2^(B-1), 2^(B-1) - 1] raw (one SSAT instruction on ARMv7-M:
     /// GCC recognises the pattern), e.g. Q24 saturated_bits<31>() is [-64, 64).
-    template <int B>
-    FUSION_INLINE constexpr Q saturated_bits() const {
+    template <int B> FUSION_INLINE constexpr Q saturated_bits() const {
         static_assert(B >= 2 && B <= 31, "saturated_bits: 2..31 bits");
         constexpr std::int32_t hi = (std::int32_t{1} << (B - 1)) - 1;
         constexpr std::int32_t lo = -(std::int32_t{1} << (B - 1));
@@ -129,12 +130,24 @@ class Q {
         return v.raw_ > limit.raw_ ? limit : (v.raw_ < -limit.raw_ ? from_raw(-limit.raw_) : v);
     }
 
-    friend constexpr bool operator<(Q a, Q b) { return a.raw_ < b.raw_; }
-    friend constexpr bool operator>(Q a, Q b) { return a.raw_ > b.raw_; }
-    friend constexpr bool operator<=(Q a, Q b) { return a.raw_ <= b.raw_; }
-    friend constexpr bool operator>=(Q a, Q b) { return a.raw_ >= b.raw_; }
-    friend constexpr bool operator==(Q a, Q b) { return a.raw_ == b.raw_; }
-    friend constexpr bool operator!=(Q a, Q b) { return a.raw_ != b.raw_; }
+    friend constexpr bool operator<(Q a, Q b) {
+        return a.raw_ < b.raw_;
+    }
+    friend constexpr bool operator>(Q a, Q b) {
+        return a.raw_ > b.raw_;
+    }
+    friend constexpr bool operator<=(Q a, Q b) {
+        return a.raw_ <= b.raw_;
+    }
+    friend constexpr bool operator>=(Q a, Q b) {
+        return a.raw_ >= b.raw_;
+    }
+    friend constexpr bool operator==(Q a, Q b) {
+        return a.raw_ == b.raw_;
+    }
+    friend constexpr bool operator!=(Q a, Q b) {
+        return a.raw_ != b.raw_;
+    }
 
   private:
     std::int32_t raw_ = 0;

@@ -11,7 +11,9 @@ namespace hal::mmio {
 
 /// One read, value returned (also used for its side effect: a read-back after a clock enable
 /// makes sure the write has reached the peripheral before the next access).
-inline std::uint32_t read(std::uintptr_t address) { return reg32(address); }
+inline std::uint32_t read(std::uintptr_t address) {
+    return reg32(address);
+}
 
 /// Read-modify-write: clears `clear` bits, then sets `set` bits.
 inline void modify(std::uintptr_t address, std::uint32_t clear, std::uint32_t set) {

@@ -42,9 +42,7 @@ inline void enable_fpu() {
 /// which has no LDREX/STREX (../shared/reference/targets.md).
 class CriticalSection {
   public:
-    CriticalSection() {
-        __asm volatile("mrs %0, primask\n\tcpsid i" : "=r"(saved_)::"memory");
-    }
+    CriticalSection() { __asm volatile("mrs %0, primask\n\tcpsid i" : "=r"(saved_)::"memory"); }
     ~CriticalSection() { __asm volatile("msr primask, %0" ::"r"(saved_) : "memory"); }
     CriticalSection(const CriticalSection&) = delete;
     CriticalSection& operator=(const CriticalSection&) = delete;

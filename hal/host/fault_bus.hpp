@@ -22,11 +22,11 @@ struct BusFault {
         BitFlip,  ///< flips `bit` of byte `byte` (of rx, or of tx when `in_tx`)
     };
     Kind kind;
-    std::size_t at;           ///< first affected transaction (0-based)
-    std::size_t count = 1;    ///< consecutive transactions affected (NACK/timeout/arbitration)
-    std::size_t byte = 0;     ///< BitFlip: byte index in rx (or tx)
-    std::uint8_t bit = 0;     ///< BitFlip: bit 0..7
-    bool in_tx = false;       ///< BitFlip: corrupt the written data instead of the read data
+    std::size_t at;        ///< first affected transaction (0-based)
+    std::size_t count = 1; ///< consecutive transactions affected (NACK/timeout/arbitration)
+    std::size_t byte = 0;  ///< BitFlip: byte index in rx (or tx)
+    std::uint8_t bit = 0;  ///< BitFlip: bit 0..7
+    bool in_tx = false;    ///< BitFlip: corrupt the written data instead of the read data
     /// StuckBus: SCL pulses the slave needs before it releases SDA; recovery (at most 9 pulses,
     /// hal/i2c.hpp) succeeds when this is <= 9 and fails for ever otherwise.
     std::uint8_t release_after_pulses = 3;
@@ -160,10 +160,9 @@ template <class Bus> class FaultBus {
         std::size_t kept = 0;
         for (std::size_t i = 0; i < faults_.size(); ++i) {
             const BusFault& f = faults_[i].fault;
-            const bool over = f.kind == BusFault::Kind::StuckBus ? faults_[i].cleared
-                              : f.kind == BusFault::Kind::BitFlip
-                                  ? f.at < transactions_
-                                  : f.at + f.count <= transactions_;
+            const bool over = f.kind == BusFault::Kind::StuckBus  ? faults_[i].cleared
+                              : f.kind == BusFault::Kind::BitFlip ? f.at < transactions_
+                                                                  : f.at + f.count <= transactions_;
             if (!over) {
                 faults_[kept++] = faults_[i];
             }

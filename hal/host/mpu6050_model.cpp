@@ -12,7 +12,9 @@ using mpu6050::Reg;
 
 namespace {
 
-constexpr std::uint8_t R(Reg r) { return mpu6050::addr(r); }
+constexpr std::uint8_t R(Reg r) {
+    return mpu6050::addr(r);
+}
 
 std::int16_t saturate(double v) {
     const double r = std::nearbyint(v);
@@ -38,8 +40,8 @@ bool is_read_only(std::uint8_t a) {
 
 /// Registers that take effect while SLEEP is set (the power and reset controls).
 bool writable_while_asleep(std::uint8_t a) {
-    return a == R(Reg::PWR_MGMT_1) || a == R(Reg::PWR_MGMT_2) ||
-           a == R(Reg::SIGNAL_PATH_RESET) || a == R(Reg::USER_CTRL);
+    return a == R(Reg::PWR_MGMT_1) || a == R(Reg::PWR_MGMT_2) || a == R(Reg::SIGNAL_PATH_RESET) ||
+           a == R(Reg::USER_CTRL);
 }
 
 // Factory-trim self-test responses (RM §4.1 / mpu6050.md), computed with std::pow here so the
@@ -48,9 +50,9 @@ double gyro_factory_trim_lsb(unsigned code) {
     return code == 0 ? 0.0 : 25.0 * 131.0 * std::pow(1.046, static_cast<double>(code) - 1.0);
 }
 double accel_factory_trim_lsb(unsigned code) {
-    return code == 0 ? 0.0
-                     : 4096.0 * 0.34 *
-                           std::pow(0.92 / 0.34, (static_cast<double>(code) - 1.0) / 30.0);
+    return code == 0
+               ? 0.0
+               : 4096.0 * 0.34 * std::pow(0.92 / 0.34, (static_cast<double>(code) - 1.0) / 30.0);
 }
 
 constexpr std::size_t MAX_CATCH_UP_TICKS = 100'000;
@@ -61,7 +63,7 @@ Mpu6050Model::Mpu6050Model(SimClock& clock, Mpu6050ModelOptions options)
     : clock_{clock}, options_{options} {
     for (std::uint8_t i = 0; i < 3; ++i) {
         regs_[R(Reg::XA_OFFS_H) + 2 * i] = static_cast<std::uint8_t>(0x10 + i); // factory values
-        regs_[R(Reg::XA_OFFS_L) + 2 * i] = 0x01;                                 // bit 0 set
+        regs_[R(Reg::XA_OFFS_L) + 2 * i] = 0x01;                                // bit 0 set
     }
     for (std::uint8_t i = 0; i < 4; ++i) {
         regs_[R(Reg::SELF_TEST_X) + i] = options_.self_test_codes[i];
@@ -86,7 +88,9 @@ void Mpu6050Model::brown_out() {
     ++device_resets_;
 }
 
-bool Mpu6050Model::resetting() const { return reset_until_us_ > clock_.now_us(); }
+bool Mpu6050Model::resetting() const {
+    return reset_until_us_ > clock_.now_us();
+}
 
 bool Mpu6050Model::asleep() const {
     const std::uint8_t p = regs_[R(Reg::PWR_MGMT_1)];
@@ -113,14 +117,16 @@ void Mpu6050Model::rebase() {
 
 void Mpu6050Model::serve(std::vector<ModelSample> samples, std::vector<std::uint64_t> times_us) {
     stream_ = std::move(samples);
-    stream_times_us_ = times_us.size() == stream_.size() ? std::move(times_us)
-                                                         : std::vector<std::uint64_t>{};
+    stream_times_us_ =
+        times_us.size() == stream_.size() ? std::move(times_us) : std::vector<std::uint64_t>{};
     stream_start_us_ = clock_.now_us();
     served_ = 0;
     rebase();
 }
 
-bool Mpu6050Model::stream_finished() const { return !stream_.empty() && served_ >= stream_.size(); }
+bool Mpu6050Model::stream_finished() const {
+    return !stream_.empty() && served_ >= stream_.size();
+}
 
 ModelSample Mpu6050Model::output_for(std::size_t index) const {
     const ModelSample in = index < stream_.size() ? stream_[index] : options_.rest;
@@ -153,7 +159,8 @@ ModelSample Mpu6050Model::output_for(std::size_t index) const {
     for (unsigned i = 0; i < 3; ++i) {
         double a = a_in[i] * a_ratio;
         if ((accel_st & a_bits[i]) != 0) {
-            const unsigned code = ((unsigned{st[i]} >> 5U) << 2U) | ((unsigned{st[3]} >> (4U - 2U * i)) & 3U);
+            const unsigned code =
+                ((unsigned{st[i]} >> 5U) << 2U) | ((unsigned{st[3]} >> (4U - 2U * i)) & 3U);
             a += accel_factory_trim_lsb(code) * options_.self_test_response *
                  static_cast<double>(mpu6050::accel_lsb_per_g(accel_range)) / 4096.0;
         }
@@ -188,8 +195,10 @@ void Mpu6050Model::sample_tick(std::size_t index) {
             std::uint8_t bit;
             unsigned first;
             unsigned bytes;
-        } parts[] = {{reg::fifo_en::ACCEL_FIFO_EN, 0, 6}, {reg::fifo_en::TEMP_FIFO_EN, 6, 2},
-                     {reg::fifo_en::XG_FIFO_EN, 8, 2},    {reg::fifo_en::YG_FIFO_EN, 10, 2},
+        } parts[] = {{reg::fifo_en::ACCEL_FIFO_EN, 0, 6},
+                     {reg::fifo_en::TEMP_FIFO_EN, 6, 2},
+                     {reg::fifo_en::XG_FIFO_EN, 8, 2},
+                     {reg::fifo_en::YG_FIFO_EN, 10, 2},
                      {reg::fifo_en::ZG_FIFO_EN, 12, 2}};
         for (const auto& p : parts) {
             if ((en & p.bit) != 0) {
@@ -199,8 +208,9 @@ void Mpu6050Model::sample_tick(std::size_t index) {
             }
         }
         if (fifo_.size() > mpu6050::FIFO_SIZE_BYTES) {
-            fifo_.erase(fifo_.begin(), fifo_.begin() + static_cast<std::ptrdiff_t>(
-                                                           fifo_.size() - mpu6050::FIFO_SIZE_BYTES));
+            fifo_.erase(fifo_.begin(),
+                        fifo_.begin() +
+                            static_cast<std::ptrdiff_t>(fifo_.size() - mpu6050::FIFO_SIZE_BYTES));
             if ((regs_[R(Reg::INT_ENABLE)] & reg::int_enable::FIFO_OFLOW_EN) != 0) {
                 regs_[R(Reg::INT_STATUS)] |= reg::int_status::FIFO_OFLOW_INT;
             }
@@ -280,7 +290,8 @@ void Mpu6050Model::write_register(std::uint8_t a, std::uint8_t v) {
         if ((v & reg::pwr_mgmt_1::DEVICE_RESET) != 0) {
             reset_registers();
             regs_[a] = reg::pwr_mgmt_1::DEVICE_RESET | mpu6050::RESET_VALUE_PWR_MGMT_1;
-            reset_until_us_ = clock_.now_us() + std::max<std::uint32_t>(1, options_.reset_duration_us);
+            reset_until_us_ =
+                clock_.now_us() + std::max<std::uint32_t>(1, options_.reset_duration_us);
             ++device_resets_;
             return;
         }
@@ -293,8 +304,8 @@ void Mpu6050Model::write_register(std::uint8_t a, std::uint8_t v) {
         return;
     case R(Reg::USER_CTRL): {
         const std::uint8_t old = regs_[a];
-        const bool fifo_off = (old & reg::user_ctrl::FIFO_EN) == 0 &&
-                              (v & reg::user_ctrl::FIFO_EN) == 0;
+        const bool fifo_off =
+            (old & reg::user_ctrl::FIFO_EN) == 0 && (v & reg::user_ctrl::FIFO_EN) == 0;
         if ((v & reg::user_ctrl::FIFO_RESET) != 0 && fifo_off) {
             fifo_.clear();
         }
@@ -302,9 +313,9 @@ void Mpu6050Model::write_register(std::uint8_t a, std::uint8_t v) {
             std::fill(&regs_[R(Reg::ACCEL_XOUT_H)], &regs_[R(Reg::GYRO_ZOUT_L)] + 1,
                       std::uint8_t{0});
         }
-        regs_[a] = static_cast<std::uint8_t>(
-            v & ~(reg::user_ctrl::FIFO_RESET | reg::user_ctrl::I2C_MST_RESET |
-                  reg::user_ctrl::SIG_COND_RESET));
+        regs_[a] = static_cast<std::uint8_t>(v & ~(reg::user_ctrl::FIFO_RESET |
+                                                   reg::user_ctrl::I2C_MST_RESET |
+                                                   reg::user_ctrl::SIG_COND_RESET));
         return;
     }
     case R(Reg::SMPLRT_DIV):
@@ -331,8 +342,8 @@ I2cStatus Mpu6050Model::write(std::uint8_t address, const std::uint8_t* tx, std:
     return {};
 }
 
-I2cStatus Mpu6050Model::write_read(std::uint8_t address, const std::uint8_t* tx,
-                                   std::size_t ntx, std::uint8_t* rx, std::size_t nrx) {
+I2cStatus Mpu6050Model::write_read(std::uint8_t address, const std::uint8_t* tx, std::size_t ntx,
+                                   std::uint8_t* rx, std::size_t nrx) {
     const I2cStatus w = write(address, tx, ntx);
     if (!w.ok()) {
         return w;
@@ -347,7 +358,8 @@ I2cStatus Mpu6050Model::write_read(std::uint8_t address, const std::uint8_t* tx,
 }
 
 void Mpu6050Model::drop_fifo_bytes(std::size_t n) {
-    fifo_.erase(fifo_.begin(), fifo_.begin() + static_cast<std::ptrdiff_t>(std::min(n, fifo_.size())));
+    fifo_.erase(fifo_.begin(),
+                fifo_.begin() + static_cast<std::ptrdiff_t>(std::min(n, fifo_.size())));
 }
 
 void Mpu6050Model::corrupt_fifo_byte(std::size_t index, std::uint8_t mask) {

@@ -110,7 +110,7 @@ class Mpu6050Model {
     std::vector<std::uint64_t> stream_times_us_;
     std::uint64_t stream_start_us_ = 0;
     std::size_t served_ = 0;
-    std::uint64_t epoch_us_ = 0;  ///< start of the current tick sequence (uniform pacing)
+    std::uint64_t epoch_us_ = 0; ///< start of the current tick sequence (uniform pacing)
     std::uint64_t ticks_done_ = 0;
 };
 

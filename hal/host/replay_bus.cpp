@@ -6,8 +6,8 @@ namespace hal::host {
 
 namespace {
 
-std::string describe_call(TraceOp op, std::uint8_t address, const std::uint8_t* tx,
-                          std::size_t ntx, std::size_t nrx) {
+std::string describe_call(TraceOp op, std::uint8_t address, const std::uint8_t* tx, std::size_t ntx,
+                          std::size_t nrx) {
     TraceRecord r;
     r.op = op;
     r.address = address;
@@ -35,7 +35,9 @@ I2cStatus ReplayBus::write_read(std::uint8_t address, const std::uint8_t* tx, st
     return replay(TraceOp::WriteRead, address, tx, ntx, rx, nrx);
 }
 
-I2cStatus ReplayBus::recover() { return replay(TraceOp::Recover, 0, nullptr, 0, nullptr, 0); }
+I2cStatus ReplayBus::recover() {
+    return replay(TraceOp::Recover, 0, nullptr, 0, nullptr, 0);
+}
 
 I2cStatus ReplayBus::replay(TraceOp op, std::uint8_t address, const std::uint8_t* tx,
                             std::size_t ntx, std::uint8_t* rx, std::size_t nrx) {

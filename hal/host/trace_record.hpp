@@ -36,14 +36,14 @@ struct TraceStatus {
 };
 
 struct TraceRecord {
-    std::uint64_t t_us = 0;        ///< start time, microseconds from the trace's origin
-    std::uint8_t address = 0;      ///< 7-bit address (0 for Recover)
+    std::uint64_t t_us = 0;   ///< start time, microseconds from the trace's origin
+    std::uint8_t address = 0; ///< 7-bit address (0 for Recover)
     TraceOp op = TraceOp::Write;
-    std::vector<std::uint8_t> tx;  ///< bytes written after the address
-    std::vector<std::uint8_t> rx;  ///< bytes read (empty when the read did not happen)
+    std::vector<std::uint8_t> tx; ///< bytes written after the address
+    std::vector<std::uint8_t> rx; ///< bytes read (empty when the read did not happen)
     TraceStatus status;
-    std::string comment;           ///< text after `# ` on the line, trimmed
-    long line = 0;                 ///< source line in the trace file (0 when not from a file)
+    std::string comment; ///< text after `# ` on the line, trimmed
+    long line = 0;       ///< source line in the trace file (0 when not from a file)
 };
 
 struct Trace {

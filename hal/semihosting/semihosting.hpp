@@ -41,8 +41,9 @@ inline std::int32_t call(Op op, const void* argument) {
 /// Opens a host file; mode 0 = "r", 1 = "rb", 4 = "w", 5 = "wb" (the fopen mode table).
 /// Returns a handle >= 0 or -1.
 inline std::int32_t open(const char* path, std::size_t path_length, std::uint32_t mode) {
-    const std::uint32_t block[3] = {static_cast<std::uint32_t>(reinterpret_cast<std::uintptr_t>(path)),
-                                    mode, static_cast<std::uint32_t>(path_length)};
+    const std::uint32_t block[3] = {
+        static_cast<std::uint32_t>(reinterpret_cast<std::uintptr_t>(path)), mode,
+        static_cast<std::uint32_t>(path_length)};
     return call(Op::Open, block);
 }
 
@@ -53,17 +54,19 @@ inline std::int32_t close(std::int32_t handle) {
 
 /// Reads up to n bytes; returns the number of bytes NOT read (0 = all read, n = end of file).
 inline std::int32_t read(std::int32_t handle, void* buffer, std::size_t n) {
-    const std::uint32_t block[3] = {static_cast<std::uint32_t>(handle),
-                                    static_cast<std::uint32_t>(reinterpret_cast<std::uintptr_t>(buffer)),
-                                    static_cast<std::uint32_t>(n)};
+    const std::uint32_t block[3] = {
+        static_cast<std::uint32_t>(handle),
+        static_cast<std::uint32_t>(reinterpret_cast<std::uintptr_t>(buffer)),
+        static_cast<std::uint32_t>(n)};
     return call(Op::Read, block);
 }
 
 /// Writes n bytes; returns the number of bytes NOT written.
 inline std::int32_t write(std::int32_t handle, const void* data, std::size_t n) {
-    const std::uint32_t block[3] = {static_cast<std::uint32_t>(handle),
-                                    static_cast<std::uint32_t>(reinterpret_cast<std::uintptr_t>(data)),
-                                    static_cast<std::uint32_t>(n)};
+    const std::uint32_t block[3] = {
+        static_cast<std::uint32_t>(handle),
+        static_cast<std::uint32_t>(reinterpret_cast<std::uintptr_t>(data)),
+        static_cast<std::uint32_t>(n)};
     return call(Op::Write, block);
 }
 

@@ -64,8 +64,8 @@ class TraceBus {
         }
         const TraceLineRecord& r = record_;
         have_record_ = false;
-        bool same = r.op == op && r.address == address && r.ntx == ntx &&
-                    (r.ok ? r.nrx == nrx : true);
+        bool same =
+            r.op == op && r.address == address && r.ntx == ntx && (r.ok ? r.nrx == nrx : true);
         for (std::size_t i = 0; same && i < ntx; ++i) {
             same = r.tx[i] == tx[i];
         }

@@ -24,8 +24,8 @@ struct TraceLineRecord {
     std::size_t ntx = 0;
     std::uint8_t rx[kTraceMaxRx] = {};
     std::size_t nrx = 0;
-    bool ok = true;                        ///< status "ok"
-    bool malformed = false;                ///< status "malformed"
+    bool ok = true;                         ///< status "ok"
+    bool malformed = false;                 ///< status "malformed"
     I2cError error = I2cError::AddressNack; ///< when neither ok nor malformed
 };
 
@@ -41,7 +41,9 @@ struct TraceLineResult {
 };
 
 namespace detail {
-constexpr bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r'; }
+constexpr bool is_space(char c) {
+    return c == ' ' || c == '\t' || c == '\r';
+}
 constexpr int hex_digit(char c) {
     return c >= '0' && c <= '9'   ? c - '0'
            : c >= 'a' && c <= 'f' ? c - 'a' + 10
@@ -101,8 +103,7 @@ struct TraceConfig {
 };
 
 /// Reads `key=<digits>` from a `@config:` line into out; false when absent or not a number.
-constexpr bool config_value(const char* line, std::size_t n, const char* key,
-                            std::uint32_t& out) {
+constexpr bool config_value(const char* line, std::size_t n, const char* key, std::uint32_t& out) {
     std::size_t k = 0;
     while (key[k] != '\0') {
         ++k;
@@ -139,8 +140,7 @@ constexpr bool parse_trace_config(const char* line, std::size_t n, TraceConfig& 
 }
 
 /// Parses one line (without its newline). Never reads past `n`.
-constexpr TraceLineResult parse_trace_line(const char* line, std::size_t n,
-                                           TraceLineRecord& out) {
+constexpr TraceLineResult parse_trace_line(const char* line, std::size_t n, TraceLineRecord& out) {
     using namespace detail;
     std::size_t pos = 0;
     while (pos < n && is_space(line[pos])) {

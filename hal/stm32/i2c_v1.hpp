@@ -45,8 +45,8 @@ struct MmioAccess {
 
 struct MasterConfig {
     std::uint32_t pclk1_hz;
-    std::uint32_t bus_hz = 400'000;   ///< 100'000 or 400'000
-    std::uint32_t max_freq_mhz = 50;  ///< CR2.FREQ limit: 36 (F103) or 50 (F411)
+    std::uint32_t bus_hz = 400'000;     ///< 100'000 or 400'000
+    std::uint32_t max_freq_mhz = 50;    ///< CR2.FREQ limit: 36 (F103) or 50 (F411)
     std::uint32_t event_timeout_us = 0; ///< 0: 20 byte times (clock stretching included)
 };
 
@@ -55,9 +55,11 @@ template <class Pins, class Clock, class Access = MmioAccess> class Master {
 
   public:
     Master(std::uintptr_t base, Pins& pins, Clock& clock, const MasterConfig& config)
-        : base_{base}, pins_{pins}, clock_{clock}, timing_{compute_timing(config.pclk1_hz, config.bus_hz,
+        : base_{base}, pins_{pins}, clock_{clock}, timing_{compute_timing(config.pclk1_hz,
+                                                                          config.bus_hz,
                                                                           config.max_freq_mhz)},
-          timeout_us_{config.event_timeout_us != 0 ? config.event_timeout_us : 20u * byte_time_us(timing_)} {}
+          timeout_us_{config.event_timeout_us != 0 ? config.event_timeout_us
+                                                   : 20u * byte_time_us(timing_)} {}
 
     /// Clocks, pins and timing. BusBusy when the timing cannot be programmed or the bus stays
     /// stuck after a recovery attempt.

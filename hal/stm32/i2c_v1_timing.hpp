@@ -3,19 +3,19 @@
 // RM0008 rev 21 §26.6.2 (CR2.FREQ = PCLK1 in MHz), §26.6.8 (CCR), §26.6.9 (TRISE);
 // RM0383 rev 3 §18.6.2/8/9 give the same formulas for the F411.
 //   standard mode (<= 100 kHz): T_high = T_low = CCR * T_pclk          -> f = PCLK1 / (2 CCR)
-//   fast mode (<= 400 kHz, DUTY 0): T_high = CCR T_pclk, T_low = 2 CCR T_pclk -> f = PCLK1 / (3 CCR)
-//   TRISE = max rise time / T_pclk + 1: 1000 ns standard, 300 ns fast.
+//   fast mode (<= 400 kHz, DUTY 0): T_high = CCR T_pclk, T_low = 2 CCR T_pclk -> f = PCLK1 / (3
+//   CCR) TRISE = max rise time / T_pclk + 1: 1000 ns standard, 300 ns fast.
 // CCR is rounded up so the bus never runs faster than requested.
 #include <cstdint>
 
 namespace hal::stm32::i2c_v1 {
 
 struct Timing {
-    bool ok = false;         ///< false when PCLK1 or the bus rate cannot be programmed
-    bool fast = false;       ///< CCR.F/S
+    bool ok = false;            ///< false when PCLK1 or the bus rate cannot be programmed
+    bool fast = false;          ///< CCR.F/S
     std::uint32_t freq_mhz = 0; ///< CR2.FREQ
-    std::uint32_t ccr = 0;   ///< CCR[11:0]
-    std::uint32_t trise = 0; ///< TRISE[5:0]
+    std::uint32_t ccr = 0;      ///< CCR[11:0]
+    std::uint32_t trise = 0;    ///< TRISE[5:0]
     std::uint32_t actual_hz = 0;
 };
 

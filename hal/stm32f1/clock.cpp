@@ -22,8 +22,8 @@ bool wait_set(std::uintptr_t address, std::uint32_t mask, std::uint32_t expected
 ClockTree fall_back_to_hsi(ClockFault fault) {
     reg32(RCC_CR) |= RCC_CR_HSION;
     (void)wait_set(RCC_CR, RCC_CR_HSIRDY, RCC_CR_HSIRDY);
-    mmio::modify(RCC_CFGR, RCC_CFGR_SW_MASK | RCC_CFGR_HPRE_MASK | RCC_CFGR_PPRE1_MASK |
-                               RCC_CFGR_PPRE2_MASK,
+    mmio::modify(RCC_CFGR,
+                 RCC_CFGR_SW_MASK | RCC_CFGR_HPRE_MASK | RCC_CFGR_PPRE1_MASK | RCC_CFGR_PPRE2_MASK,
                  RCC_CFGR_SW_HSI);
     (void)wait_set(RCC_CFGR, RCC_CFGR_SWS_MASK, RCC_CFGR_SWS_HSI);
     reg32(RCC_CR) &= ~(RCC_CR_PLLON | RCC_CR_HSEON);

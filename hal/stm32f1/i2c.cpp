@@ -29,15 +29,25 @@ void I2c1PinControl::to_gpio() {
     gpio::configure(gpio::GPIOB, I2C1_SDA_PIN, gpio::Mode::OutputOpenDrain);
 }
 
-void I2c1PinControl::scl(bool high) { gpio::write(gpio::GPIOB, I2C1_SCL_PIN, high); }
-void I2c1PinControl::sda(bool high) { gpio::write(gpio::GPIOB, I2C1_SDA_PIN, high); }
-bool I2c1PinControl::scl_is_high() const { return gpio::read(gpio::GPIOB, I2C1_SCL_PIN); }
-bool I2c1PinControl::sda_is_high() const { return gpio::read(gpio::GPIOB, I2C1_SDA_PIN); }
+void I2c1PinControl::scl(bool high) {
+    gpio::write(gpio::GPIOB, I2C1_SCL_PIN, high);
+}
+void I2c1PinControl::sda(bool high) {
+    gpio::write(gpio::GPIOB, I2C1_SDA_PIN, high);
+}
+bool I2c1PinControl::scl_is_high() const {
+    return gpio::read(gpio::GPIOB, I2C1_SCL_PIN);
+}
+bool I2c1PinControl::sda_is_high() const {
+    return gpio::read(gpio::GPIOB, I2C1_SDA_PIN);
+}
 
 I2c1::I2c1(cortex_m::SysTickClock& clock, std::uint32_t pclk1_hz, std::uint32_t bus_hz)
     : master_{I2C1_BASE, pins_, clock, stm32::i2c_v1::MasterConfig{pclk1_hz, bus_hz, 36, 0}} {}
 
-I2cStatus I2c1::init() { return master_.init(); }
+I2cStatus I2c1::init() {
+    return master_.init();
+}
 
 I2cStatus I2c1::write(std::uint8_t address, const std::uint8_t* tx, std::size_t n) {
     return master_.write(address, tx, n);
@@ -48,6 +58,8 @@ I2cStatus I2c1::write_read(std::uint8_t address, const std::uint8_t* tx, std::si
     return master_.write_read(address, tx, ntx, rx, nrx);
 }
 
-I2cStatus I2c1::recover() { return master_.recover(); }
+I2cStatus I2c1::recover() {
+    return master_.recover();
+}
 
 } // namespace hal::stm32f1

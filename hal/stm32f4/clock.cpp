@@ -23,8 +23,8 @@ ClockTree fall_back_to_hsi(ClockFault fault) {
     // Select HSI, then stop the PLL and HSE. Bus prescalers /1: 16 MHz is within every limit.
     reg32(RCC_CR) |= RCC_CR_HSION;
     (void)wait_set(RCC_CR, RCC_CR_HSIRDY, RCC_CR_HSIRDY);
-    mmio::modify(RCC_CFGR, RCC_CFGR_SW_MASK | RCC_CFGR_PPRE1_MASK | RCC_CFGR_PPRE2_MASK |
-                               RCC_CFGR_HPRE_MASK,
+    mmio::modify(RCC_CFGR,
+                 RCC_CFGR_SW_MASK | RCC_CFGR_PPRE1_MASK | RCC_CFGR_PPRE2_MASK | RCC_CFGR_HPRE_MASK,
                  RCC_CFGR_SW_HSI);
     (void)wait_set(RCC_CFGR, RCC_CFGR_SWS_MASK, RCC_CFGR_SWS_HSI);
     reg32(RCC_CR) &= ~(RCC_CR_PLLON | RCC_CR_HSEON);
@@ -47,8 +47,7 @@ stm32::ClockTree configure_clock_tree(std::uint32_t hse_hz, PllConfig pll) {
 
     reg32(RCC_PLLCFGR) = pllcfgr_value(pll);
     // Wait states before the clock goes up (RM0383 §3.4.1), with prefetch and caches.
-    reg32(FLASH_ACR) = flash_latency(sysclk) | FLASH_ACR_PRFTEN | FLASH_ACR_ICEN |
-                       FLASH_ACR_DCEN;
+    reg32(FLASH_ACR) = flash_latency(sysclk) | FLASH_ACR_PRFTEN | FLASH_ACR_ICEN | FLASH_ACR_DCEN;
     mmio::modify(RCC_CFGR, RCC_CFGR_HPRE_MASK | RCC_CFGR_PPRE1_MASK | RCC_CFGR_PPRE2_MASK,
                  RCC_CFGR_HPRE_DIV1 | RCC_CFGR_PPRE1_DIV2 | RCC_CFGR_PPRE2_DIV1);
 

@@ -11,7 +11,9 @@ struct PllConfig {
     std::uint32_t q; ///< 2..15: USB/SDIO clock = VCO / q
 };
 
-constexpr std::uint32_t pll_vco_in_hz(std::uint32_t f_in_hz, PllConfig c) { return f_in_hz / c.m; }
+constexpr std::uint32_t pll_vco_in_hz(std::uint32_t f_in_hz, PllConfig c) {
+    return f_in_hz / c.m;
+}
 constexpr std::uint32_t pll_vco_out_hz(std::uint32_t f_in_hz, PllConfig c) {
     return pll_vco_in_hz(f_in_hz, c) * c.n;
 }

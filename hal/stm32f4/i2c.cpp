@@ -37,15 +37,27 @@ void I2c1PinControl::to_gpio() {
     gpio::configure(gpio::GPIOB, scl_pin_ + 1u, c);
 }
 
-void I2c1PinControl::scl(bool high) { gpio::write(gpio::GPIOB, scl_pin_, high); }
-void I2c1PinControl::sda(bool high) { gpio::write(gpio::GPIOB, scl_pin_ + 1u, high); }
-bool I2c1PinControl::scl_is_high() const { return gpio::read(gpio::GPIOB, scl_pin_); }
-bool I2c1PinControl::sda_is_high() const { return gpio::read(gpio::GPIOB, scl_pin_ + 1u); }
+void I2c1PinControl::scl(bool high) {
+    gpio::write(gpio::GPIOB, scl_pin_, high);
+}
+void I2c1PinControl::sda(bool high) {
+    gpio::write(gpio::GPIOB, scl_pin_ + 1u, high);
+}
+bool I2c1PinControl::scl_is_high() const {
+    return gpio::read(gpio::GPIOB, scl_pin_);
+}
+bool I2c1PinControl::sda_is_high() const {
+    return gpio::read(gpio::GPIOB, scl_pin_ + 1u);
+}
 
-I2c1::I2c1(cortex_m::SysTickClock& clock, std::uint32_t pclk1_hz, std::uint32_t bus_hz, I2c1Pins pins)
-    : pins_{pins}, master_{I2C1_BASE, pins_, clock, stm32::i2c_v1::MasterConfig{pclk1_hz, bus_hz, 50, 0}} {}
+I2c1::I2c1(cortex_m::SysTickClock& clock, std::uint32_t pclk1_hz, std::uint32_t bus_hz,
+           I2c1Pins pins)
+    : pins_{pins}, master_{I2C1_BASE, pins_, clock,
+                           stm32::i2c_v1::MasterConfig{pclk1_hz, bus_hz, 50, 0}} {}
 
-I2cStatus I2c1::init() { return master_.init(); }
+I2cStatus I2c1::init() {
+    return master_.init();
+}
 
 I2cStatus I2c1::write(std::uint8_t address, const std::uint8_t* tx, std::size_t n) {
     return master_.write(address, tx, n);
@@ -56,6 +68,8 @@ I2cStatus I2c1::write_read(std::uint8_t address, const std::uint8_t* tx, std::si
     return master_.write_read(address, tx, ntx, rx, nrx);
 }
 
-I2cStatus I2c1::recover() { return master_.recover(); }
+I2cStatus I2c1::recover() {
+    return master_.recover();
+}
 
 } // namespace hal::stm32f4

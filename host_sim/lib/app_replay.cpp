@@ -70,7 +70,7 @@ AppReplayResult run(const hal::host::Trace& trace, const std::string& name,
     app::AppSettings s = settings;
     s.mode = options.mode;
     app::Application<TimedReplayBus, RecordClock, StringSink, Filters> application{bus, clock, uart,
-                                                                                  s};
+                                                                                   s};
     if (!application.filters().select(choice)) {
         out.error = name + ": filter " + options.filter + " is not available";
         return out;

@@ -16,20 +16,20 @@
 namespace imu_sim {
 
 struct AppReplayOptions {
-    std::string filter = "robust";  ///< classic, robust, classic-fixed, robust-fixed
-    std::optional<float> beta;      ///< float filters only
+    std::string filter = "robust"; ///< classic, robust, classic-fixed, robust-fixed
+    std::optional<float> beta;     ///< float filters only
     protocol::OutputMode mode = protocol::OutputMode::Binary;
     /// Called now and then with (records replayed, records in the trace); may be empty.
     std::function<void(std::size_t, std::size_t)> progress;
 };
 
 struct AppReplayResult {
-    std::string uart;               ///< every byte the application wrote
-    std::vector<EstimateRow> rows;  ///< the estimates decoded from those bytes
+    std::string uart;              ///< every byte the application wrote
+    std::vector<EstimateRow> rows; ///< the estimates decoded from those bytes
     app::AppCounters counters{};
     mpu6050::Health health{};
-    std::size_t records = 0;        ///< trace records replayed
-    std::string error;              ///< non-empty: the replay failed (mismatch, bad trace, ...)
+    std::size_t records = 0; ///< trace records replayed
+    std::string error;       ///< non-empty: the replay failed (mismatch, bad trace, ...)
 };
 
 /// Replays `trace` through the application. `name` prefixes messages (the trace's path).

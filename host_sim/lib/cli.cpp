@@ -55,8 +55,8 @@ std::optional<Parsed> Parser::parse(const std::vector<std::string>& args) {
     for (std::size_t i = 0; i < args.size(); ++i) {
         const std::string& arg = args[i];
         if (only_positionals || arg.size() < 2 || arg[0] != '-' ||
-            (arg[1] != '-' && (std::isdigit(static_cast<unsigned char>(arg[1])) != 0 ||
-                               arg[1] == '.'))) {
+            (arg[1] != '-' &&
+             (std::isdigit(static_cast<unsigned char>(arg[1])) != 0 || arg[1] == '.'))) {
             parsed.positionals_.push_back(arg); // includes "-" (stdin) and negative numbers
             continue;
         }

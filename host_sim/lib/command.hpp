@@ -7,8 +7,8 @@
 namespace imu_sim {
 
 struct Command {
-    const char* name;    ///< the word after `imu-sim`
-    const char* summary; ///< one line for `imu-sim --help`
+    const char* name;                                 ///< the word after `imu-sim`
+    const char* summary;                              ///< one line for `imu-sim --help`
     int (*run)(const std::vector<std::string>& args); ///< args after the name; returns exit code
 };
 

@@ -68,8 +68,8 @@ EvalResult evaluate(const SampleFile& truth, const std::vector<EstimateRow>& est
         const double est[4] = {e.qw, e.qx, e.qy, e.qz};
         double d[4];
         if (!difference(est, ref, d)) {
-            res.error = "estimate row " + std::to_string(i + 1) +
-                        ": quaternion is zero or not finite";
+            res.error =
+                "estimate row " + std::to_string(i + 1) + ": quaternion is zero or not finite";
             return res;
         }
         const double c = std::sqrt(d[0] * d[0] + d[3] * d[3]);

@@ -1,8 +1,8 @@
 #include "host_sim/lib/filter_registry.hpp"
 
 #include "fusion/filter/classic.hpp"
-#include "host_sim/lib/cli.hpp"
 #include "fusion/filter/robust.hpp"
+#include "host_sim/lib/cli.hpp"
 
 namespace imu_sim {
 namespace {
@@ -10,22 +10,30 @@ namespace {
 using fusion::Vec3;
 using fusion::filter::SettingsError;
 
-float to_float(double v) { return static_cast<float>(v); }
-fusion::fixed::Q24 to_q(double v) { return fusion::fixed::Q24::from_double(v); }
-double to_double(float v) { return static_cast<double>(v); }
-double to_double(fusion::fixed::Q24 v) { return v.to_double(); }
+float to_float(double v) {
+    return static_cast<float>(v);
+}
+fusion::fixed::Q24 to_q(double v) {
+    return fusion::fixed::Q24::from_double(v);
+}
+double to_double(float v) {
+    return static_cast<double>(v);
+}
+double to_double(fusion::fixed::Q24 v) {
+    return v.to_double();
+}
 
-template <class Filter>
-class Adapter final : public AnyFilter {
+template <class Filter> class Adapter final : public AnyFilter {
     using T = typename Filter::Scalar;
 
   public:
     SettingsError configure(const typename Filter::Settings& s) { return filter_.configure(s); }
 
-    bool update(const std::array<double, 3>& g, const std::array<double, 3>& a, double dt) override {
+    bool update(const std::array<double, 3>& g, const std::array<double, 3>& a,
+                double dt) override {
         return filter_.update(Vec3<T>{conv(g[0]), conv(g[1]), conv(g[2])},
-                              Vec3<T>{conv(a[0]), conv(a[1]), conv(a[2])}, conv(dt)) !=
-               fusion::filter::UpdateResult::rejected;
+                              Vec3<T>{conv(a[0]), conv(a[1]), conv(a[2])},
+                              conv(dt)) != fusion::filter::UpdateResult::rejected;
     }
     std::array<double, 4> quaternion() const override {
         const auto& q = filter_.quaternion();
@@ -139,8 +147,9 @@ bool parse_settings_overrides(const std::string& text, FilterOptions& options, s
         }
         const std::string item = text.substr(start, comma - start);
         const std::size_t eq = item.find('=');
-        const auto value = eq == std::string::npos ? std::nullopt
-                                                   : imu_sim::cli::parse_double(item.substr(eq + 1));
+        const auto value = eq == std::string::npos
+                               ? std::nullopt
+                               : imu_sim::cli::parse_double(item.substr(eq + 1));
         if (eq == 0 || !value) {
             error = "--set expects name=value[,name=value...], got '" + item + "'";
             return false;

@@ -123,7 +123,8 @@ bool parse_number(const std::string& s, double& v) {
 
 } // namespace
 
-bool read_estimate_csv(const std::string& path, std::vector<EstimateRow>& rows, std::string& error) {
+bool read_estimate_csv(const std::string& path, std::vector<EstimateRow>& rows,
+                       std::string& error) {
     std::vector<std::string> lines;
     if (!read_lines(path, lines, error)) {
         return false;

@@ -18,7 +18,7 @@ struct ReplayResult {
     std::vector<EstimateRow> rows; ///< one per input row (rejected rows repeat the last estimate)
     std::uint32_t rejected = 0;
     std::array<double, 3> final_bias_rad_s{};
-    std::string error;             ///< non-empty on failure
+    std::string error; ///< non-empty on failure
 };
 
 /// Replays every row in order. `options.gyro_range_dps` 0 means: use the file's gyro_fs_dps.

@@ -42,8 +42,8 @@ GenerateResult generate(const ScenarioOptions& scenario, const SensorModelConfig
                    "pointing up at rest"},
         {"license", "generated data, no licence restrictions"},
     };
-    const auto count = static_cast<std::size_t>(std::floor(scenario.duration_s *
-                                                            sensor.sample_rate_hz)) + 1;
+    const auto count =
+        static_cast<std::size_t>(std::floor(scenario.duration_s * sensor.sample_rate_hz)) + 1;
     file.rows.reserve(count);
     for (std::size_t i = 0; i < count; ++i) {
         const double t = static_cast<double>(i) / sensor.sample_rate_hz;

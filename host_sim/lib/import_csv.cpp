@@ -16,22 +16,25 @@ CsvImportResult import_samples(const SampleFile& file, const std::string& name,
     CsvImportResult out;
     const ModelStream stream = to_model_stream(file, options.first_row, options.max_rows);
     if (stream.samples.empty()) {
-        out.error = name + ": expected at least one row from row " + std::to_string(options.first_row) +
-                    ", the file has " + std::to_string(file.rows.size());
+        out.error = name + ": expected at least one row from row " +
+                    std::to_string(options.first_row) + ", the file has " +
+                    std::to_string(file.rows.size());
         return out;
     }
     mpu6050::Config config;
     config.accel_range = stream.accel_range;
     config.gyro_range = stream.gyro_range;
     const double rate = std::round(file.sample_rate_hz);
-    config.sample_rate_hz = static_cast<std::uint16_t>(rate < 1.0 ? 1.0 : (rate > 8000.0 ? 8000.0 : rate));
+    config.sample_rate_hz =
+        static_cast<std::uint16_t>(rate < 1.0 ? 1.0 : (rate > 8000.0 ? 8000.0 : rate));
 
     hal::host::SimClock clock;
     hal::host::Mpu6050Model model{clock, model_options_for(stream)};
     hal::host::RecorderBus<hal::host::Mpu6050Model, hal::host::SimClock> recorder{model, clock};
     mpu6050::Mpu6050<decltype(recorder), hal::host::SimClock> driver{recorder, clock, config};
     if (const auto s = driver.init(); !s.ok()) {
-        out.error = name + ": bring-up over the register model failed: " + mpu6050::to_string(s.error().code);
+        out.error = name + ": bring-up over the register model failed: " +
+                    mpu6050::to_string(s.error().code);
         return out;
     }
     const std::uint64_t start = clock.now_us();
@@ -41,7 +44,8 @@ CsvImportResult import_samples(const SampleFile& file, const std::string& name,
         const auto s = driver.read();
         if (!s.ok()) {
             out.error = name + ":" + std::to_string(options.first_row + i + 1) +
-                        ": the driver failed to read the row's sample: " + mpu6050::to_string(s.error().code);
+                        ": the driver failed to read the row's sample: " +
+                        mpu6050::to_string(s.error().code);
             return out;
         }
         ++out.samples;
@@ -49,15 +53,18 @@ CsvImportResult import_samples(const SampleFile& file, const std::string& name,
     out.rows = model.samples_served();
 
     hal::host::Trace trace;
-    const auto header = [&](const char* key) { return file.header_value(key).value_or("not stated"); };
+    const auto header = [&](const char* key) {
+        return file.header_value(key).value_or("not stated");
+    };
     trace.metadata = {
         {"device", "mpu6050"},
         {"address", "0x68"},
-        {"config", "gyro_fs_dps=" + std::to_string(file.gyro_fs_dps) + " accel_fs_g=" +
-                       std::to_string(file.accel_fs_g) + " sample_rate_hz=" +
+        {"config", "gyro_fs_dps=" + std::to_string(file.gyro_fs_dps) +
+                       " accel_fs_g=" + std::to_string(file.accel_fs_g) + " sample_rate_hz=" +
                        std::to_string(config.sample_rate_hz) + " (reads paced by the file's t_s)"},
-        {"source", "imu-sim import --from csv " + name + " (rows " + std::to_string(options.first_row + 1) +
-                       ".." + std::to_string(options.first_row + stream.samples.size()) +
+        {"source", "imu-sim import --from csv " + name + " (rows " +
+                       std::to_string(options.first_row + 1) + ".." +
+                       std::to_string(options.first_row + stream.samples.size()) +
                        "); driver over the register model; data source: " + header("source")},
         {"licence", header("license")},
         {"samples", std::to_string(out.samples)},

@@ -19,8 +19,8 @@ struct CsvImportOptions {
 
 struct CsvImportResult {
     std::optional<hal::host::Trace> trace;
-    std::size_t rows = 0;        ///< rows served
-    std::size_t samples = 0;     ///< samples the driver read (== rows unless rows share a time)
+    std::size_t rows = 0;    ///< rows served
+    std::size_t samples = 0; ///< samples the driver read (== rows unless rows share a time)
     std::string error;
 };
 

@@ -181,12 +181,14 @@ class Importer {
         for (const auto d : devices) {
             list += (list.empty() ? "0x" : " 0x") + hex2(d);
         }
-        t.metadata = {{"device", devices.size() == 1 ? "i2c device 0x" + hex2(*devices.begin())
-                                                     : "i2c bus capture (" + std::to_string(devices.size()) + " devices)"},
-                      {"devices", list},
-                      {"source", "sigrok-cli i2c decoder text: " + name_},
-                      {"capture_samplerate_hz", std::to_string(options_.samplerate_hz)},
-                      {"malformed", std::to_string(warnings_.size())}};
+        t.metadata = {
+            {"device", devices.size() == 1
+                           ? "i2c device 0x" + hex2(*devices.begin())
+                           : "i2c bus capture (" + std::to_string(devices.size()) + " devices)"},
+            {"devices", list},
+            {"source", "sigrok-cli i2c decoder text: " + name_},
+            {"capture_samplerate_hz", std::to_string(options_.samplerate_hz)},
+            {"malformed", std::to_string(warnings_.size())}};
         t.records = std::move(records_);
         return ImportResult{std::move(t), std::move(warnings_), {}};
     }
@@ -201,7 +203,8 @@ class Importer {
         unsigned long long a = 0;
         unsigned long long b = 0;
         int consumed = 0;
-        const bool numbered = std::sscanf(line.c_str(), "%llu-%llu %n", &a, &b, &consumed) == 2 && consumed > 0;
+        const bool numbered =
+            std::sscanf(line.c_str(), "%llu-%llu %n", &a, &b, &consumed) == 2 && consumed > 0;
         const std::string rest = numbered ? line.substr(static_cast<std::size_t>(consumed)) : line;
         const std::size_t colon = rest.find(": ");
         if (colon == std::string::npos || colon == 0 || rest.find(' ') < colon) {
@@ -269,14 +272,16 @@ class Importer {
             }
             return true;
         }
-        for (const char* kind : {"Address read: ", "Address write: ", "Data read: ", "Data write: "}) {
+        for (const char* kind :
+             {"Address read: ", "Address write: ", "Data read: ", "Data write: "}) {
             const std::size_t n = std::strlen(kind);
             if (ann.compare(0, n, kind) != 0) {
                 continue;
             }
             std::uint8_t v = 0;
             if (!parse_hex_byte(ann.substr(n), v)) {
-                err = where() + "expected two hex digits after '" + kind + "', found '" + ann.substr(n) + "'";
+                err = where() + "expected two hex digits after '" + kind + "', found '" +
+                      ann.substr(n) + "'";
                 return false;
             }
             const bool address = kind[0] == 'A';
@@ -329,11 +334,13 @@ class Importer {
                 dst.insert(dst.end(), ph.bytes.begin(), ph.bytes.end());
             }
             r.comment = "malformed: " + why + "; events " + group_.events + "; samples " +
-                        std::to_string(group_.start_sample) + "-" + std::to_string(group_.end_sample);
+                        std::to_string(group_.start_sample) + "-" +
+                        std::to_string(group_.end_sample);
             char t[32];
             std::snprintf(t, sizeof t, "%.6f", static_cast<double>(r.t_us) / 1e6);
-            warnings_.push_back(name_ + ":" + std::to_string(group_.first_line) + ": malformed transaction at t=" +
-                                t + " s (" + why + "): " + group_.events);
+            warnings_.push_back(name_ + ":" + std::to_string(group_.first_line) +
+                                ": malformed transaction at t=" + t + " s (" + why +
+                                "): " + group_.events);
             records_.push_back(std::move(r));
             return;
         }

@@ -17,14 +17,14 @@
 namespace imu_sim {
 
 struct SigrokImportOptions {
-    double samplerate_hz = 0.0;             ///< the capture's sample rate (required, > 0)
-    std::optional<std::uint8_t> address;    ///< keep only this device (malformed groups stay)
+    double samplerate_hz = 0.0;          ///< the capture's sample rate (required, > 0)
+    std::optional<std::uint8_t> address; ///< keep only this device (malformed groups stay)
 };
 
 struct ImportResult {
-    std::optional<hal::host::Trace> trace;  ///< set on success
-    std::vector<std::string> warnings;      ///< `file:line: ...` for every malformed transaction
-    std::string error;                      ///< `file:line: expected ...` when nothing could be imported
+    std::optional<hal::host::Trace> trace; ///< set on success
+    std::vector<std::string> warnings;     ///< `file:line: ...` for every malformed transaction
+    std::string error; ///< `file:line: expected ...` when nothing could be imported
 };
 
 /// Imports decoded text; `name` names the input in messages and metadata.

@@ -18,7 +18,9 @@ constexpr double kDeg = kPi / 180.0;
 constexpr double kG = 9.81;
 constexpr double kDiffStep_s = 1e-4;
 
-V vec(double x, double y, double z) { return V{x, y, z}; }
+V vec(double x, double y, double z) {
+    return V{x, y, z};
+}
 
 /// Body rate from an orientation function by central difference of the relative rotation:
 /// w = rotvec(q(t-h)* q(t+h)) / 2h (exact for constant-rate motion).
@@ -94,8 +96,8 @@ class SmoothMotion final : public Motion {
         }
         keys_[1] = Q::identity(); // start the motion gently from the rest orientation
         points_[1] = vec(0, 0, 0);
-        spline_ = fusion::KeyframeSpline<double>{keys_.data(), keys_.size(), rest_s_,
-                                                 kKeyInterval_s};
+        spline_ =
+            fusion::KeyframeSpline<double>{keys_.data(), keys_.size(), rest_s_, kKeyInterval_s};
     }
 
     MotionState at(double t_s) const override {
@@ -103,10 +105,10 @@ class SmoothMotion final : public Motion {
         const Q q = orientation(t_s);
         const V w = t_s < rest_s_ ? vec(0, 0, 0) : body_rate(orientation, t_s, kDiffStep_s);
         const double h = 1e-3;
-        const V a = t_s < rest_s_ + h ? vec(0, 0, 0)
-                                       : (position(t_s + h) - position(t_s) * 2.0 +
-                                          position(t_s - h)) *
-                                             (1.0 / (h * h));
+        const V a =
+            t_s < rest_s_ + h
+                ? vec(0, 0, 0)
+                : (position(t_s + h) - position(t_s) * 2.0 + position(t_s - h)) * (1.0 / (h * h));
         return {q, w, a};
     }
 
@@ -150,7 +152,8 @@ class ShakeMotion final : public Motion {
         }
         const auto orientation = [this](double t) {
             const double s = std::max(0.0, t - rest_s_);
-            return base_ * fusion::from_axis_angle(vec(1, 0, 0), 5.0 * kDeg * std::sin(2 * kPi * s)) *
+            return base_ *
+                   fusion::from_axis_angle(vec(1, 0, 0), 5.0 * kDeg * std::sin(2 * kPi * s)) *
                    fusion::from_axis_angle(vec(0, 1, 0), 4.0 * kDeg * std::sin(2 * kPi * 0.7 * s));
         };
         const double s = t_s - rest_s_;
@@ -167,7 +170,6 @@ class ShakeMotion final : public Motion {
 };
 
 } // namespace
-
 
 const std::vector<ScenarioInfo>& scenarios() {
     static const std::vector<ScenarioInfo> list{

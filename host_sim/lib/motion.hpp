@@ -28,11 +28,11 @@ struct ScenarioOptions {
     std::string name;
     double duration_s = 30.0;
     std::uint64_t seed = 1;
-    double rest_s = 2.0;       ///< rest at the start of every scenario (filters converge there)
-    double rate_dps = 90.0;    ///< rotate-x/y/z: the constant rate
-    double roll_deg = 0.0;     ///< static/shake: tilt (applied as extrinsic x then y)
+    double rest_s = 2.0;    ///< rest at the start of every scenario (filters converge there)
+    double rate_dps = 90.0; ///< rotate-x/y/z: the constant rate
+    double roll_deg = 0.0;  ///< static/shake: tilt (applied as extrinsic x then y)
     double pitch_deg = 0.0;
-    bool tilt_given = false;   ///< false: static/shake draw a random tilt from the seed
+    bool tilt_given = false; ///< false: static/shake draw a random tilt from the seed
 };
 
 struct ScenarioInfo {

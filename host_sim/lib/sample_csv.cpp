@@ -24,7 +24,7 @@ std::optional<std::string> SampleFile::header_value(const std::string& key) cons
 namespace {
 
 constexpr int COLUMN_COUNT = 13;
-constexpr const char* COLUMN_NAMES[COLUMN_COUNT] = {"t_s", "ax", "ay", "az", "temp", "gx", "gy",
+constexpr const char* COLUMN_NAMES[COLUMN_COUNT] = {"t_s", "ax", "ay", "az", "temp", "gx",    "gy",
                                                     "gz",  "qw", "qx", "qy", "qz",   "moving"};
 
 struct GzCloser {
@@ -108,8 +108,8 @@ class RowParser {
         }
         const std::size_t flag_len = static_cast<std::size_t>(ends[12] - fields[12]);
         if (flag_len != 1 || (fields[12][0] != '0' && fields[12][0] != '1')) {
-            error = where() + "column 'moving': expected 0 or 1, found " +
-                    quoted(fields[12], ends[12]);
+            error =
+                where() + "column 'moving': expected 0 or 1, found " + quoted(fields[12], ends[12]);
             return false;
         }
         row.moving = fields[12][0] == '1';
@@ -166,7 +166,9 @@ std::optional<int> one_of(std::optional<double> v, std::initializer_list<int> al
     return std::nullopt;
 }
 
-LoadResult fail(std::string message) { return LoadResult{std::nullopt, std::move(message)}; }
+LoadResult fail(std::string message) {
+    return LoadResult{std::nullopt, std::move(message)};
+}
 
 } // namespace
 
@@ -187,8 +189,7 @@ LoadResult load_sample_csv(const std::string& path) {
     while (gzgets(file.get(), buffer.get(), BUFFER_SIZE) != nullptr) {
         ++line;
         const std::size_t raw_len = std::strlen(buffer.get());
-        if (raw_len + 1 == static_cast<std::size_t>(BUFFER_SIZE) &&
-            buffer[raw_len - 1] != '\n') {
+        if (raw_len + 1 == static_cast<std::size_t>(BUFFER_SIZE) && buffer[raw_len - 1] != '\n') {
             return fail(path + ":" + std::to_string(line) + ": expected a line shorter than " +
                         std::to_string(BUFFER_SIZE - 1) + " bytes");
         }
@@ -201,7 +202,8 @@ LoadResult load_sample_csv(const std::string& path) {
                             ": expected more data, read failed (" + message + ")");
             }
             if (!gzeof(file.get())) {
-                return fail(path + ":" + std::to_string(line) + ": expected text, found a NUL byte");
+                return fail(path + ":" + std::to_string(line) +
+                            ": expected text, found a NUL byte");
             }
         }
         const std::size_t len = rstrip(buffer.get());
@@ -255,9 +257,9 @@ LoadResult load_sample_csv(const std::string& path) {
                             "', found " + quoted(text, text + len));
             }
             const char* missing = !(out.sample_rate_hz > 0.0) ? "sample_rate_hz"
-                                  : out.accel_fs_g == 0     ? "accel_fs_g"
-                                  : out.gyro_fs_dps == 0    ? "gyro_fs_dps"
-                                                            : nullptr;
+                                  : out.accel_fs_g == 0       ? "accel_fs_g"
+                                  : out.gyro_fs_dps == 0      ? "gyro_fs_dps"
+                                                              : nullptr;
             if (missing != nullptr) {
                 return fail(where + "expected a '# " + missing +
                             ": VALUE' header line before the column header");

@@ -13,18 +13,18 @@
 namespace imu_sim {
 
 struct SampleRow {
-    double t_s;                          ///< sample time in seconds (non-decreasing)
-    std::int16_t ax, ay, az;             ///< ACCEL_XOUT/YOUT/ZOUT raw
-    std::int16_t temp;                   ///< TEMP_OUT raw
-    std::int16_t gx, gy, gz;             ///< GYRO_XOUT/YOUT/ZOUT raw
-    double qw, qx, qy, qz;               ///< truth quaternion sensor->earth, scalar first; nan = none
-    bool moving;                         ///< 1 = movement phase
+    double t_s;              ///< sample time in seconds (non-decreasing)
+    std::int16_t ax, ay, az; ///< ACCEL_XOUT/YOUT/ZOUT raw
+    std::int16_t temp;       ///< TEMP_OUT raw
+    std::int16_t gx, gy, gz; ///< GYRO_XOUT/YOUT/ZOUT raw
+    double qw, qx, qy, qz;   ///< truth quaternion sensor->earth, scalar first; nan = none
+    bool moving;             ///< 1 = movement phase
 };
 
 struct SampleFile {
-    double sample_rate_hz = 0.0;         ///< from the `sample_rate_hz:` header (leading number)
-    int accel_fs_g = 0;                  ///< 2, 4, 8 or 16
-    int gyro_fs_dps = 0;                 ///< 250, 500, 1000 or 2000
+    double sample_rate_hz = 0.0; ///< from the `sample_rate_hz:` header (leading number)
+    int accel_fs_g = 0;          ///< 2, 4, 8 or 16
+    int gyro_fs_dps = 0;         ///< 250, 500, 1000 or 2000
     /// Every `# key: value` header line in file order (value without the leading space).
     std::vector<std::pair<std::string, std::string>> header;
     std::vector<SampleRow> rows;

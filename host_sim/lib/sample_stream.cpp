@@ -8,7 +8,8 @@ ModelStream to_model_stream(const SampleFile& file, std::size_t first, std::size
     ModelStream s;
     // load_sample_csv only accepts the four datasheet ranges, so these conversions succeed.
     s.accel_range = mpu6050::accel_range_from_g(file.accel_fs_g).value_or(mpu6050::AccelRange::G2);
-    s.gyro_range = mpu6050::gyro_range_from_dps(file.gyro_fs_dps).value_or(mpu6050::GyroRange::Dps250);
+    s.gyro_range =
+        mpu6050::gyro_range_from_dps(file.gyro_fs_dps).value_or(mpu6050::GyroRange::Dps250);
     if (first >= file.rows.size()) {
         return s;
     }

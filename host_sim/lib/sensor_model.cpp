@@ -31,10 +31,10 @@ fusion::Vec3<double> SensorModel::Matrix::apply(const fusion::Vec3<double>& v) c
 SensorModel::SensorModel(const SensorModelConfig& config, std::uint64_t seed)
     : config_{config}, rng_{seed} {
     const bool ideal = config.ideal;
-    gyro_matrix_ = draw_misalignment(ideal ? 0.0 : config.scale_sigma,
-                                     ideal ? 0.0 : config.cross_axis_sigma);
-    accel_matrix_ = draw_misalignment(ideal ? 0.0 : config.scale_sigma,
-                                      ideal ? 0.0 : config.cross_axis_sigma);
+    gyro_matrix_ =
+        draw_misalignment(ideal ? 0.0 : config.scale_sigma, ideal ? 0.0 : config.cross_axis_sigma);
+    accel_matrix_ =
+        draw_misalignment(ideal ? 0.0 : config.scale_sigma, ideal ? 0.0 : config.cross_axis_sigma);
     gyro_bias_dps_ = normal3(ideal ? 0.0 : config.gyro_bias_sigma_dps);
     accel_bias_g_ = normal3(ideal ? 0.0 : config.accel_bias_sigma_mg * 1e-3);
 }
@@ -82,18 +82,15 @@ RawSample SensorModel::sample(const MotionState& state, double t_s) {
     // Specific force in the sensor frame: f = R^T (a_lin + g z_up), in g.
     const fusion::Vec3<double> f_earth_g =
         (state.accel_lin_mps2 + fusion::Vec3<double>{0.0, 0.0, kG}) * (1.0 / kG);
-    const fusion::Vec3<double> accel_g =
-        accel_matrix_.apply(state.q.rotate_inverse(f_earth_g)) + accel_bias_g_ +
-        normal3(accel_sigma_g);
+    const fusion::Vec3<double> accel_g = accel_matrix_.apply(state.q.rotate_inverse(f_earth_g)) +
+                                         accel_bias_g_ + normal3(accel_sigma_g);
 
     const double g_lsb = gyro_lsb_per_dps(c.gyro_fs_dps);
     const double a_lsb = 32768.0 / c.accel_fs_g;
-    return RawSample{quantise(accel_g.x * a_lsb),
-                     quantise(accel_g.y * a_lsb),
+    return RawSample{quantise(accel_g.x * a_lsb),        quantise(accel_g.y * a_lsb),
                      quantise(accel_g.z * a_lsb),
                      quantise((temp_c - 36.53) * 340.0), // PS §6.4: T = raw / 340 + 36.53
-                     quantise(gyro_dps.x * g_lsb),
-                     quantise(gyro_dps.y * g_lsb),
+                     quantise(gyro_dps.x * g_lsb),       quantise(gyro_dps.y * g_lsb),
                      quantise(gyro_dps.z * g_lsb)};
 }
 

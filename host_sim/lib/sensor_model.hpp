@@ -17,18 +17,18 @@ struct SensorModelConfig {
     double sample_rate_hz = 200.0;
     int accel_fs_g = 4;
     int gyro_fs_dps = 500;
-    double gyro_noise_dps_rthz = 0.005;   ///< PS Table 6.1: rate noise spectral density
-    double accel_noise_ug_rthz = 400.0;   ///< PS Table 6.2: power spectral density
-    double gyro_bias_sigma_dps = 2.0;     ///< initial zero-rate offset, 1 sigma (spec: +-20 max)
+    double gyro_noise_dps_rthz = 0.005;    ///< PS Table 6.1: rate noise spectral density
+    double accel_noise_ug_rthz = 400.0;    ///< PS Table 6.2: power spectral density
+    double gyro_bias_sigma_dps = 2.0;      ///< initial zero-rate offset, 1 sigma (spec: +-20 max)
     double gyro_bias_walk_dps_rts = 0.002; ///< bias instability as a random walk, dps/sqrt(s)
-    double gyro_bias_tempco_dps_c = 0.02; ///< ZRO change per degree (spec: +-20 dps over 125 C)
-    double accel_bias_sigma_mg = 20.0;    ///< zero-g offset, 1 sigma (spec: +-50 mg x/y)
-    double scale_sigma = 0.01;            ///< sensitivity error, 1 sigma (spec: +-3 %)
-    double cross_axis_sigma = 0.005;      ///< cross-axis sensitivity, 1 sigma (spec: +-2 %)
+    double gyro_bias_tempco_dps_c = 0.02;  ///< ZRO change per degree (spec: +-20 dps over 125 C)
+    double accel_bias_sigma_mg = 20.0;     ///< zero-g offset, 1 sigma (spec: +-50 mg x/y)
+    double scale_sigma = 0.01;             ///< sensitivity error, 1 sigma (spec: +-3 %)
+    double cross_axis_sigma = 0.005;       ///< cross-axis sensitivity, 1 sigma (spec: +-2 %)
     double temp_start_c = 25.0;
-    double temp_drift_c_per_min = 0.5;    ///< slow warm-up of the die
-    double jitter_us = 20.0;              ///< read-time jitter, 1 sigma (the host's timestamps)
-    bool ideal = false;                   ///< no errors at all but quantisation and saturation
+    double temp_drift_c_per_min = 0.5; ///< slow warm-up of the die
+    double jitter_us = 20.0;           ///< read-time jitter, 1 sigma (the host's timestamps)
+    bool ideal = false;                ///< no errors at all but quantisation and saturation
 };
 
 struct RawSample {

@@ -134,11 +134,12 @@ std::string render(const std::string& title, const std::vector<Panel>& panels, i
     const int plot_h = panel_height - kGap;
     const int height = kTop + static_cast<int>(panels.size()) * panel_height + 30;
 
-    std::string svg = "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" +
-                      std::to_string(width) + "\" height=\"" + std::to_string(height) +
+    std::string svg = "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + std::to_string(width) +
+                      "\" height=\"" + std::to_string(height) +
                       "\" font-family=\"sans-serif\" font-size=\"12\">\n"
                       "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n"
-                      "<text x=\"" + std::to_string(width / 2) +
+                      "<text x=\"" +
+                      std::to_string(width / 2) +
                       "\" y=\"22\" text-anchor=\"middle\" font-size=\"16\">" + escape(title) +
                       "</text>\n";
     for (std::size_t k = 0; k < panels.size(); ++k) {
@@ -176,9 +177,8 @@ std::string render(const std::string& title, const std::vector<Panel>& panels, i
         const double tstep = tick_step(time.hi - time.lo, 10);
         for (double t = std::ceil(time.lo / tstep) * tstep; t <= time.hi; t += tstep) {
             const double xx = kLeft + (t - time.lo) / (time.hi - time.lo) * plot_w;
-            svg += "<line x1=\"" + num(xx) + "\" x2=\"" + num(xx) + "\" y1=\"" +
-                   std::to_string(y) + "\" y2=\"" + std::to_string(y + plot_h) +
-                   "\" stroke=\"#eee\"/>\n";
+            svg += "<line x1=\"" + num(xx) + "\" x2=\"" + num(xx) + "\" y1=\"" + std::to_string(y) +
+                   "\" y2=\"" + std::to_string(y + plot_h) + "\" stroke=\"#eee\"/>\n";
             if (k + 1 == panels.size()) {
                 svg += "<text x=\"" + num(xx) + "\" y=\"" + std::to_string(y + plot_h + 16) +
                        "\" text-anchor=\"middle\">" + label(t) + "</text>\n";
@@ -190,17 +190,17 @@ std::string render(const std::string& title, const std::vector<Panel>& panels, i
         for (auto it = p.series.rbegin(); it != p.series.rend(); ++it) {
             legend_x -= 10 + 7 * static_cast<int>(it->label.size()) + 24;
             svg += "<line x1=\"" + std::to_string(legend_x) + "\" x2=\"" +
-                   std::to_string(legend_x + 20) + "\" y1=\"" + std::to_string(y - 8) +
-                   "\" y2=\"" + std::to_string(y - 8) + "\" stroke=\"" + it->colour +
-                   "\" stroke-width=\"2\"/><text x=\"" + std::to_string(legend_x + 24) +
-                   "\" y=\"" + std::to_string(y - 4) + "\">" + escape(it->label) + "</text>\n";
+                   std::to_string(legend_x + 20) + "\" y1=\"" + std::to_string(y - 8) + "\" y2=\"" +
+                   std::to_string(y - 8) + "\" stroke=\"" + it->colour +
+                   "\" stroke-width=\"2\"/><text x=\"" + std::to_string(legend_x + 24) + "\" y=\"" +
+                   std::to_string(y - 4) + "\">" + escape(it->label) + "</text>\n";
         }
         for (std::size_t j = 0; j < p.series.size(); ++j) {
             const auto& s = p.series[j];
             // Series drawn first are wider, so one drawn on top of it leaves it visible.
             const double stroke = j + 1 < p.series.size() ? 3.0 : 1.2;
-            for (const auto& points : polylines(s, time.lo, time.hi, y0, y1, kLeft, y, plot_w,
-                                                plot_h)) {
+            for (const auto& points :
+                 polylines(s, time.lo, time.hi, y0, y1, kLeft, y, plot_w, plot_h)) {
                 svg += "<polyline fill=\"none\" stroke=\"" + s.colour + "\" stroke-width=\"" +
                        num(stroke) + "\" points=\"" + points + "\"/>\n";
             }

@@ -75,7 +75,8 @@ int hex_value(char c) {
 
 class LineParser {
   public:
-    LineParser(const std::string& name, long line) : prefix_{name + ":" + std::to_string(line) + ": "} {}
+    LineParser(const std::string& name, long line)
+        : prefix_{name + ":" + std::to_string(line) + ": "} {}
 
     std::string error(const std::string& what, const std::string& found) const {
         return prefix_ + "expected " + what + ", found " + found;
@@ -117,7 +118,8 @@ class LineParser {
             out = 0;
             return true;
         }
-        const bool shape = a.size() >= 3 && a.size() <= 4 && a[0] == '0' && (a[1] == 'x' || a[1] == 'X');
+        const bool shape =
+            a.size() >= 3 && a.size() <= 4 && a[0] == '0' && (a[1] == 'x' || a[1] == 'X');
         int v = 0;
         bool ok = shape;
         for (std::size_t i = 2; ok && i < a.size(); ++i) {
@@ -155,8 +157,9 @@ class LineParser {
             const int hi = hex_value(field[i]);
             const int lo = hex_value(field[i + 1]);
             if (hi < 0 || lo < 0) {
-                err = error(std::string(which) + " as hex digits", shown(field) + " (bad digit at column " +
-                                                                      std::to_string(i + (hi < 0 ? 1 : 2)) + ")");
+                err = error(std::string(which) + " as hex digits",
+                            shown(field) + " (bad digit at column " +
+                                std::to_string(i + (hi < 0 ? 1 : 2)) + ")");
                 return false;
             }
             out.push_back(static_cast<std::uint8_t>(hi * 16 + lo));
@@ -210,8 +213,8 @@ class LineParser {
         switch (r.op) {
         case TraceOp::Write:
             if (!r.rx.empty()) {
-                err = error("a write with '-' read", "tx " + hal::host::hex_bytes(r.tx) +
-                                                         " rx " + hal::host::hex_bytes(r.rx));
+                err = error("a write with '-' read", "tx " + hal::host::hex_bytes(r.tx) + " rx " +
+                                                         hal::host::hex_bytes(r.rx));
                 return false;
             }
             return true;
@@ -251,7 +254,9 @@ TraceParseResult parse_trace(const std::string& text, const std::string& name) {
     bool header_seen = false;
     std::uint64_t last_t = 0;
     std::size_t pos = 0;
-    const auto fail = [](std::string message) { return TraceParseResult{std::nullopt, std::move(message)}; };
+    const auto fail = [](std::string message) {
+        return TraceParseResult{std::nullopt, std::move(message)};
+    };
     while (pos < text.size()) {
         ++line_no;
         const std::size_t nl = text.find('\n', pos);
@@ -315,8 +320,9 @@ TraceParseResult parse_trace(const std::string& text, const std::string& name) {
         std::string err;
         if (!lp.time(f[0], r.t_us, err) || !lp.op(f[2], r.op, err) ||
             !lp.address(f[1], r.op == TraceOp::Recover, r.address, err) ||
-            !lp.bytes(f[3], "bytes written", r.tx, err) || !lp.bytes(f[4], "bytes read", r.rx, err) ||
-            !lp.status(f[5], r.status, err) || !lp.consistent(r, err)) {
+            !lp.bytes(f[3], "bytes written", r.tx, err) ||
+            !lp.bytes(f[4], "bytes read", r.rx, err) || !lp.status(f[5], r.status, err) ||
+            !lp.consistent(r, err)) {
             return fail(err);
         }
         if (r.t_us < last_t) {
@@ -362,13 +368,15 @@ std::string format_trace(const Trace& trace) {
         for (char& c : v) {
             c = (c == '\n' || c == '\r') ? ' ' : c;
         }
-        out += "@" + key + ": " + v + "\n";
+        // Trimmed as the parser trims it, so that parse(format(t)) gives t's text back.
+        out += "@" + key + ": " + trim(v) + "\n";
     }
     for (const TraceRecord& r : trace.records) {
         TraceRecord clean = r;
         for (char& c : clean.comment) {
             c = (c == '\n' || c == '\r') ? ' ' : c;
         }
+        clean.comment = trim(clean.comment);
         out += hal::host::format_record(clean) + "\n";
     }
     return out;

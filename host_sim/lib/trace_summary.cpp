@@ -29,7 +29,9 @@ TraceSummary summarize(const hal::host::Trace& trace) {
             continue;
         }
         DeviceCounts& d = s.devices[r.address];
-        (r.op == TraceOp::Write ? d.writes : r.op == TraceOp::WriteRead ? d.write_reads : d.reads)++;
+        (r.op == TraceOp::Write       ? d.writes
+         : r.op == TraceOp::WriteRead ? d.write_reads
+                                      : d.reads)++;
         if (!r.status.is_ok()) {
             ++d.errors;
             ++s.errors[hal::host::to_string(r.status)];
@@ -54,13 +56,14 @@ std::string seconds(std::uint64_t us) {
 }
 } // namespace
 
-std::string format_summary(const TraceSummary& s, const hal::host::Trace& trace, const std::string& name) {
+std::string format_summary(const TraceSummary& s, const hal::host::Trace& trace,
+                           const std::string& name) {
     std::string out = "trace: " + name + " (imu-trace " + std::to_string(trace.version) + ")\n";
     for (const auto& [k, v] : trace.metadata) {
         out += "  " + k + ": " + v + "\n";
     }
-    out += "transactions: " + std::to_string(s.transactions) + ", recoveries: " +
-           std::to_string(s.recoveries) + "\n";
+    out += "transactions: " + std::to_string(s.transactions) +
+           ", recoveries: " + std::to_string(s.recoveries) + "\n";
     out += "time span: " + seconds(s.first_us) + " .. " + seconds(s.last_us) + " s (" +
            seconds(s.last_us - s.first_us) + " s)\n";
     out += "by device:\n";
@@ -87,8 +90,9 @@ std::string format_summary(const TraceSummary& s, const hal::host::Trace& trace,
         }
         out += "\n";
     }
-    out += "samples: " + std::to_string(s.sample_bursts) + " sample-block reads (0x3B, 14 bytes), " +
-           std::to_string(s.fifo_packets) + " FIFO packets\n";
+    out += "samples: " + std::to_string(s.sample_bursts) +
+           " sample-block reads (0x3B, 14 bytes), " + std::to_string(s.fifo_packets) +
+           " FIFO packets\n";
     return out;
 }
 

@@ -19,8 +19,8 @@ struct DeviceCounts {
 struct TraceSummary {
     std::size_t transactions = 0;
     std::size_t recoveries = 0;
-    std::map<std::uint8_t, DeviceCounts> devices;  ///< by 7-bit address (malformed excluded)
-    std::map<std::string, std::size_t> errors;     ///< by status name (addr_nack, ..., malformed)
+    std::map<std::uint8_t, DeviceCounts> devices; ///< by 7-bit address (malformed excluded)
+    std::map<std::string, std::size_t> errors;    ///< by status name (addr_nack, ..., malformed)
     std::vector<long> malformed_lines;
     std::uint64_t first_us = 0, last_us = 0;
     std::size_t sample_bursts = 0; ///< successful 14-byte reads from ACCEL_XOUT_H (0x3B)

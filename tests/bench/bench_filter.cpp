@@ -19,8 +19,8 @@ struct Sample {
 const std::vector<Sample>& samples() {
     static const std::vector<Sample> data = [] {
         std::vector<Sample> out;
-        const auto loaded = imu_sim::load_sample_csv(std::string(SHARED_DATA_DIR) +
-                                                     "/broad/broad_21_undisturbed_fast_combined.csv.gz");
+        const auto loaded = imu_sim::load_sample_csv(
+            std::string(SHARED_DATA_DIR) + "/broad/broad_21_undisturbed_fast_combined.csv.gz");
         if (!loaded.file) {
             return out;
         }
@@ -28,16 +28,17 @@ const std::vector<Sample>& samples() {
         const auto ar = mpu6050::accel_range_from_g(loaded.file->accel_fs_g).value();
         for (std::size_t i = 2000; i < loaded.file->rows.size() && out.size() < 4096; ++i) {
             const auto& r = loaded.file->rows[i];
-            out.push_back({{mpu6050::gyro_rad_s(r.gx, gr), mpu6050::gyro_rad_s(r.gy, gr), mpu6050::gyro_rad_s(r.gz, gr)},
-                           {mpu6050::accel_g(r.ax, ar), mpu6050::accel_g(r.ay, ar), mpu6050::accel_g(r.az, ar)}});
+            out.push_back({{mpu6050::gyro_rad_s(r.gx, gr), mpu6050::gyro_rad_s(r.gy, gr),
+                            mpu6050::gyro_rad_s(r.gz, gr)},
+                           {mpu6050::accel_g(r.ax, ar), mpu6050::accel_g(r.ay, ar),
+                            mpu6050::accel_g(r.az, ar)}});
         }
         return out;
     }();
     return data;
 }
 
-template <class T>
-T conv(double v) {
+template <class T> T conv(double v) {
     if constexpr (std::is_same_v<T, float>) {
         return static_cast<float>(v);
     } else {
@@ -45,8 +46,7 @@ T conv(double v) {
     }
 }
 
-template <class Filter>
-void bench_update(benchmark::State& state) {
+template <class Filter> void bench_update(benchmark::State& state) {
     using T = typename Filter::Scalar;
     // Inputs converted up front: only update() is timed.
     std::vector<std::pair<fusion::Vec3<T>, fusion::Vec3<T>>> in;

@@ -5,7 +5,7 @@
 
 // Eigen is header-only under /usr/include/eigen3; tests/bench/CMakeLists.txt does not link
 // Eigen3::Eigen, so name the path from the system include root.
-#include <eigen3/Eigen/Geometry>
+#include <Eigen/Geometry>
 #include <random>
 #include <vector>
 

@@ -21,7 +21,8 @@ using Driver = mpu6050::Mpu6050<Recorder, SimClock>;
 
 struct Rig {
     explicit Rig(const mpu6050::Config& config = {}, hal::host::Mpu6050ModelOptions options = {})
-        : model{clock, options}, faults{model}, recorder{faults, clock}, driver{recorder, clock, config} {}
+        : model{clock, options}, faults{model}, recorder{faults, clock}, driver{recorder, clock,
+                                                                                config} {}
 
     SimClock clock;
     Mpu6050Model model;
@@ -34,6 +35,8 @@ struct Rig {
 };
 
 /// A still sample at +-4 g / +-500 dps chip scale: gravity on +z, small gyro bias.
-inline hal::host::ModelSample still_sample() { return {100, -200, 8192, -3920, 30, -20, 10}; }
+inline hal::host::ModelSample still_sample() {
+    return {100, -200, 8192, -3920, 30, -20, 10};
+}
 
 } // namespace driver_test

@@ -10,8 +10,8 @@
 namespace {
 
 using namespace driver_test;
-using mpu6050::Reg;
 using mpu6050::addr;
+using mpu6050::Reg;
 
 /// Index of the first write of `value` to `reg` in the recorded trace, or -1.
 long first_write(const std::vector<hal::host::TraceRecord>& records, Reg reg, int value = -1) {
@@ -31,11 +31,12 @@ TEST(Mpu6050BringUp, ReachesReadyWithEveryTableEntryInTheChip) {
     EXPECT_TRUE(rig.driver.ready());
     EXPECT_FALSE(rig.model.asleep());
     for (const auto& e : rig.driver.table()) {
-        EXPECT_TRUE(e.matches(rig.model.reg(addr(e.reg)))) << "register 0x" << std::hex << int(addr(e.reg));
+        EXPECT_TRUE(e.matches(rig.model.reg(addr(e.reg))))
+            << "register 0x" << std::hex << int(addr(e.reg));
     }
     // Datasheet values for the default 200 Hz, +-500 dps, +-4 g configuration.
-    EXPECT_EQ(rig.model.reg(addr(Reg::SMPLRT_DIV)), 4);   // 1 kHz / (1 + 4) = 200 Hz
-    EXPECT_EQ(rig.model.reg(addr(Reg::CONFIG)), 2);       // 98 Hz DLPF, about rate / 2
+    EXPECT_EQ(rig.model.reg(addr(Reg::SMPLRT_DIV)), 4);      // 1 kHz / (1 + 4) = 200 Hz
+    EXPECT_EQ(rig.model.reg(addr(Reg::CONFIG)), 2);          // 98 Hz DLPF, about rate / 2
     EXPECT_EQ(rig.model.reg(addr(Reg::GYRO_CONFIG)), 0x08);  // FS_SEL 1
     EXPECT_EQ(rig.model.reg(addr(Reg::ACCEL_CONFIG)), 0x08); // AFS_SEL 1
     EXPECT_EQ(rig.model.reg(addr(Reg::PWR_MGMT_1)), 0x01);   // awake, PLL X gyro
@@ -60,16 +61,19 @@ TEST(Mpu6050BringUp, ResetsThenWakesBeforeConfiguring) {
     EXPECT_LT(wake, config);
     EXPECT_LT(config, gyro);
     // The mature drivers' waits: 100 ms after reset, 100 ms after the signal path reset.
-    EXPECT_GE(rec[static_cast<std::size_t>(path)].t_us - rec[static_cast<std::size_t>(reset)].t_us, 100'000u);
-    EXPECT_GE(rec[static_cast<std::size_t>(wake)].t_us - rec[static_cast<std::size_t>(path)].t_us, 100'000u);
+    EXPECT_GE(rec[static_cast<std::size_t>(path)].t_us - rec[static_cast<std::size_t>(reset)].t_us,
+              100'000u);
+    EXPECT_GE(rec[static_cast<std::size_t>(wake)].t_us - rec[static_cast<std::size_t>(path)].t_us,
+              100'000u);
 }
 
 TEST(Mpu6050BringUp, TakesVirtualTimeWithoutSleeping) {
     Rig rig;
     const auto start = std::chrono::steady_clock::now();
     ASSERT_TRUE(rig.driver.init().ok());
-    const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    EXPECT_GE(rig.clock.now_us(), 210'000u);  // 100 + 100 + 10 ms of datasheet waits
+    const double wall_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    EXPECT_GE(rig.clock.now_us(), 210'000u); // 100 + 100 + 10 ms of datasheet waits
     EXPECT_LT(rig.clock.now_us(), 400'000u);
     EXPECT_LT(wall_s, 0.5);
 }
@@ -119,8 +123,9 @@ TEST_P(Mpu6050Probe, ClassifiesWhoAmIAndAcceptsOnlyTheConfiguredSet) {
     EXPECT_EQ(rig.driver.device().part, c.part);
     EXPECT_EQ(s.ok(), c.accepted_by_default);
     if (!s.ok()) {
-        EXPECT_EQ(s.error().code, c.part == mpu6050::Part::Unknown ? mpu6050::ErrorCode::UnknownDevice
-                                                                    : mpu6050::ErrorCode::RejectedDevice);
+        EXPECT_EQ(s.error().code, c.part == mpu6050::Part::Unknown
+                                      ? mpu6050::ErrorCode::UnknownDevice
+                                      : mpu6050::ErrorCode::RejectedDevice);
         EXPECT_EQ(s.error().value, c.value) << "the value read is reported";
         EXPECT_EQ(rig.model.device_resets(), 0u) << "a wrong device is never reset or configured";
         EXPECT_EQ(rig.transactions(), config.probe_attempts) << "WHO_AM_I retried, then given up";

@@ -26,14 +26,16 @@ hal::host::Mpu6050ModelOptions at_driver_scale() {
     return o;
 }
 
-std::vector<hal::host::ModelSample> still(std::uint32_t seed, std::size_t n, std::int16_t az = 8192) {
+std::vector<hal::host::ModelSample> still(std::uint32_t seed, std::size_t n,
+                                          std::int16_t az = 8192) {
     std::mt19937 rng{seed};
     std::normal_distribution<double> noise{0.0, 2.0};
     std::vector<hal::host::ModelSample> s;
     for (std::size_t i = 0; i < n; ++i) {
         const auto jitter = [&] { return static_cast<std::int16_t>(std::lround(noise(rng))); };
         s.push_back({jitter(), jitter(), static_cast<std::int16_t>(az + jitter()), -3920,
-                     static_cast<std::int16_t>(60 + jitter()), static_cast<std::int16_t>(-33 + jitter()),
+                     static_cast<std::int16_t>(60 + jitter()),
+                     static_cast<std::int16_t>(-33 + jitter()),
                      static_cast<std::int16_t>(12 + jitter())});
     }
     return s;
@@ -128,7 +130,8 @@ TEST(Mpu6050Calibration, OffsetsAreRewrittenAfterASilentReset) {
 /// The driver over a real MPU-6050 recording served at its logged times and ranges.
 struct RealRig {
     explicit RealRig(const std::string& file) {
-        const auto loaded = imu_sim::load_sample_csv(std::string(SHARED_DATA_DIR) + "/mpu6050_real/" + file);
+        const auto loaded =
+            imu_sim::load_sample_csv(std::string(SHARED_DATA_DIR) + "/mpu6050_real/" + file);
         EXPECT_TRUE(loaded.file) << loaded.error;
         if (loaded.file) {
             stream = imu_sim::to_model_stream(*loaded.file);

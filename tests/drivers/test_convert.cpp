@@ -18,14 +18,17 @@ constexpr double PI = 3.14159265358979323846;
 constexpr double GYRO_LSB_PER_DPS[4] = {131.0, 65.5, 32.8, 16.4};
 constexpr double ACCEL_LSB_PER_G[4] = {16384.0, 8192.0, 4096.0, 2048.0};
 
-double rel_tol(double expected) { return 2e-7 * std::fabs(expected) + 1e-9; }
+double rel_tol(double expected) {
+    return 2e-7 * std::fabs(expected) + 1e-9;
+}
 
 TEST(Mpu6050Convert, GyroDpsMatchesDatasheetSensitivityOverWholeInt16Range) {
     for (int fs = 0; fs < 4; ++fs) {
         const auto range = static_cast<GyroRange>(fs);
         for (int raw = INT16_MIN; raw <= INT16_MAX; ++raw) {
             const double expected = raw / GYRO_LSB_PER_DPS[fs];
-            const double got = static_cast<double>(mpu6050::gyro_dps(static_cast<std::int16_t>(raw), range));
+            const double got =
+                static_cast<double>(mpu6050::gyro_dps(static_cast<std::int16_t>(raw), range));
             ASSERT_NEAR(got, expected, rel_tol(expected)) << "FS_SEL " << fs << " raw " << raw;
         }
     }
@@ -36,7 +39,8 @@ TEST(Mpu6050Convert, GyroRadPerSecondIsDpsTimesPiOver180) {
         const auto range = static_cast<GyroRange>(fs);
         for (int raw = INT16_MIN; raw <= INT16_MAX; ++raw) {
             const double expected = raw / GYRO_LSB_PER_DPS[fs] * PI / 180.0;
-            const double got = static_cast<double>(mpu6050::gyro_rad_s(static_cast<std::int16_t>(raw), range));
+            const double got =
+                static_cast<double>(mpu6050::gyro_rad_s(static_cast<std::int16_t>(raw), range));
             ASSERT_NEAR(got, expected, 4e-7 * std::fabs(expected) + 1e-9) << "raw " << raw;
         }
     }
@@ -48,7 +52,8 @@ TEST(Mpu6050Convert, AccelGMatchesDatasheetSensitivityOverWholeInt16Range) {
         for (int raw = INT16_MIN; raw <= INT16_MAX; ++raw) {
             const double expected = raw / ACCEL_LSB_PER_G[fs];
             // Power-of-two scales: the float result is exact.
-            ASSERT_EQ(static_cast<double>(mpu6050::accel_g(static_cast<std::int16_t>(raw), range)), expected);
+            ASSERT_EQ(static_cast<double>(mpu6050::accel_g(static_cast<std::int16_t>(raw), range)),
+                      expected);
         }
     }
 }
@@ -72,17 +77,21 @@ TEST(Mpu6050Convert, TemperatureUsesTheFamilyFormula) {
     EXPECT_NEAR(mpu6050::temperature_c_mpu6500(3339), 31.0f, 1e-3f);
     for (int raw = INT16_MIN; raw <= INT16_MAX; ++raw) {
         const auto r = static_cast<std::int16_t>(raw);
-        ASSERT_NEAR(static_cast<double>(mpu6050::temperature_c_mpu6050(r)), raw / 340.0 + 36.53, rel_tol(128.0));
-        ASSERT_NEAR(static_cast<double>(mpu6050::temperature_c_mpu6500(r)), raw / 333.87 + 21.0, rel_tol(128.0));
+        ASSERT_NEAR(static_cast<double>(mpu6050::temperature_c_mpu6050(r)), raw / 340.0 + 36.53,
+                    rel_tol(128.0));
+        ASSERT_NEAR(static_cast<double>(mpu6050::temperature_c_mpu6500(r)), raw / 333.87 + 21.0,
+                    rel_tol(128.0));
     }
 }
 
 TEST(Mpu6050Convert, RangesRoundTripThroughTheirFullScaleNumbers) {
     for (int fs = 0; fs < 4; ++fs) {
-        const auto g = mpu6050::gyro_range_from_dps(mpu6050::gyro_full_scale_dps(static_cast<GyroRange>(fs)));
+        const auto g =
+            mpu6050::gyro_range_from_dps(mpu6050::gyro_full_scale_dps(static_cast<GyroRange>(fs)));
         ASSERT_TRUE(g.ok());
         EXPECT_EQ(static_cast<int>(g.value()), fs);
-        const auto a = mpu6050::accel_range_from_g(mpu6050::accel_full_scale_g(static_cast<AccelRange>(fs)));
+        const auto a =
+            mpu6050::accel_range_from_g(mpu6050::accel_full_scale_g(static_cast<AccelRange>(fs)));
         ASSERT_TRUE(a.ok());
         EXPECT_EQ(static_cast<int>(a.value()), fs);
     }

@@ -98,7 +98,8 @@ TEST_P(TransferFault, FailsThatReadOnlyCountsItAndTheNextReadIsFresh) {
 
 INSTANTIATE_TEST_SUITE_P(
     OneTransaction, TransferFault,
-    ::testing::Values(NackCase{"AddressNack", BusFault::Kind::AddressNack, hal::I2cError::AddressNack},
+    ::testing::Values(NackCase{"AddressNack", BusFault::Kind::AddressNack,
+                               hal::I2cError::AddressNack},
                       NackCase{"DataNack", BusFault::Kind::DataNack, hal::I2cError::DataNack},
                       NackCase{"Timeout", BusFault::Kind::Timeout, hal::I2cError::Timeout},
                       NackCase{"ArbitrationLost", BusFault::Kind::ArbitrationLost,
@@ -240,7 +241,8 @@ TEST_F(FaultRig, BitFlipInAConfigWriteIsCaughtByTheReadBack) {
         ASSERT_TRUE(probe_run.driver.init().ok());
         const auto& rec = probe_run.recorder.records();
         for (std::size_t i = 0; i < rec.size(); ++i) {
-            if (rec[i].op == hal::host::TraceOp::Write && rec[i].tx[0] == mpu6050::addr(mpu6050::Reg::GYRO_CONFIG)) {
+            if (rec[i].op == hal::host::TraceOp::Write &&
+                rec[i].tx[0] == mpu6050::addr(mpu6050::Reg::GYRO_CONFIG)) {
                 flip.at = i;
                 break;
             }

@@ -11,9 +11,9 @@
 namespace {
 
 using namespace driver_test;
+using mpu6050::addr;
 using mpu6050::ErrorCode;
 using mpu6050::Reg;
-using mpu6050::addr;
 
 class Fifo : public ::testing::Test {
   protected:

@@ -47,7 +47,8 @@ TEST(StrictReplay, WholeBringUpIsExactlyTheHandWrittenSequence) {
     const auto s = driver.init();
     ASSERT_TRUE(s.ok()) << bus.mismatch().value_or("no mismatch");
     expect_three_recorded_samples(driver, clock);
-    EXPECT_TRUE(bus.finished_cleanly()) << bus.mismatch().value_or("") << " remaining " << bus.remaining();
+    EXPECT_TRUE(bus.finished_cleanly())
+        << bus.mismatch().value_or("") << " remaining " << bus.remaining();
 }
 
 TEST(StrictReplay, RecordedNackIsReplayedAndRetried) {
@@ -72,7 +73,8 @@ TEST(StrictReplay, ADifferentConfigurationIsNamedAtTheFirstDifferingLine) {
     Driver driver{bus, clock, config};
     ASSERT_FALSE(driver.init().ok());
     ASSERT_TRUE(bus.mismatch());
-    EXPECT_EQ(*bus.mismatch(), "bringup_default.trace:19: expected `0x68 w 1A02 - ok`, got `0x68 w 1A03`");
+    EXPECT_EQ(*bus.mismatch(),
+              "bringup_default.trace:19: expected `0x68 w 1A02 - ok`, got `0x68 w 1A03`");
 }
 
 TEST(StrictReplay, AShortenedWaitIsCaughtAsTooEarly) {
@@ -87,8 +89,10 @@ TEST(StrictReplay, AShortenedWaitIsCaughtAsTooEarly) {
     Driver driver{bus, clock, config, timing};
     ASSERT_FALSE(driver.init().ok());
     ASSERT_TRUE(bus.mismatch());
-    EXPECT_NE(bus.mismatch()->find(":15: expected `0x68 w 6B01 - ok` at +200000 us, got it at +150000 us (too early)"),
-              std::string::npos)
+    EXPECT_NE(
+        bus.mismatch()->find(
+            ":15: expected `0x68 w 6B01 - ok` at +200000 us, got it at +150000 us (too early)"),
+        std::string::npos)
         << *bus.mismatch();
 }
 
@@ -101,8 +105,10 @@ TEST(StrictReplay, ExtraTransactionsAfterTheEndAreAMismatch) {
     expect_three_recorded_samples(driver, clock);
     EXPECT_FALSE(driver.read().ok());
     ASSERT_TRUE(bus.mismatch());
-    EXPECT_NE(bus.mismatch()->find("expected no more transactions after the last record, got `0x68 wr 3B (read 14)`"),
-              std::string::npos)
+    EXPECT_NE(
+        bus.mismatch()->find(
+            "expected no more transactions after the last record, got `0x68 wr 3B (read 14)`"),
+        std::string::npos)
         << *bus.mismatch();
 }
 

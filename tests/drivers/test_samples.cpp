@@ -20,7 +20,8 @@ TEST(Mpu6050Decode, Be16MatchesTwosComplementForEveryBytePair) {
             const auto bits = static_cast<std::uint16_t>(hi * 256u + lo);
             std::int16_t expected;
             std::memcpy(&expected, &bits, sizeof expected);
-            ASSERT_EQ(mpu6050::be16(static_cast<std::uint8_t>(hi), static_cast<std::uint8_t>(lo)), expected);
+            ASSERT_EQ(mpu6050::be16(static_cast<std::uint8_t>(hi), static_cast<std::uint8_t>(lo)),
+                      expected);
         }
     }
     static_assert(mpu6050::be16(0x80, 0x00) == INT16_MIN);
@@ -29,8 +30,8 @@ TEST(Mpu6050Decode, Be16MatchesTwosComplementForEveryBytePair) {
 }
 
 TEST(Mpu6050Decode, SampleBlockIsAccelTempGyroInRegisterOrder) {
-    const std::uint8_t b[14] = {0x01, 0x02, 0xFF, 0xFE, 0x40, 0x00, 0xF0, 0xB0,
-                                0x80, 0x00, 0x7F, 0xFF, 0x00, 0x83};
+    const std::uint8_t b[14] = {0x01, 0x02, 0xFF, 0xFE, 0x40, 0x00, 0xF0,
+                                0xB0, 0x80, 0x00, 0x7F, 0xFF, 0x00, 0x83};
     const auto s = mpu6050::decode_sample(b);
     EXPECT_EQ(s.accel[0], 0x0102);
     EXPECT_EQ(s.accel[1], -2);
@@ -59,18 +60,21 @@ int determinant_of_matrix(const AxisRemap& r) {
 }
 
 TEST(Mpu6050Remap, DeterminantMatchesTheMatrixForAll48SignedPermutations) {
-    const std::uint8_t perms[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
+    const std::uint8_t perms[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2},
+                                      {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
     int rotations = 0;
     for (const auto& p : perms) {
         for (int signs = 0; signs < 8; ++signs) {
-            const AxisRemap r{{p[0], p[1], p[2]}, {(signs & 1) != 0, (signs & 2) != 0, (signs & 4) != 0}};
+            const AxisRemap r{{p[0], p[1], p[2]},
+                              {(signs & 1) != 0, (signs & 2) != 0, (signs & 4) != 0}};
             ASSERT_TRUE(r.is_permutation());
             EXPECT_EQ(r.determinant(), determinant_of_matrix(r));
             rotations += r.is_rotation() ? 1 : 0;
         }
     }
     EXPECT_EQ(rotations, 24); // the 24 proper rotations of the cube
-    EXPECT_FALSE((AxisRemap{{0, 1, 1}, {false, false, false}}.is_permutation())) << "y copied into z";
+    EXPECT_FALSE((AxisRemap{{0, 1, 1}, {false, false, false}}.is_permutation()))
+        << "y copied into z";
     EXPECT_FALSE((AxisRemap{{0, 1, 3}, {false, false, false}}.is_permutation()));
 }
 
@@ -135,7 +139,7 @@ TEST(Mpu6050DataReady, ConfiguresTheInterruptPinAndReportsNewData) {
     using mpu6050::Reg;
     EXPECT_EQ(rig.model.reg(mpu6050::addr(Reg::INT_PIN_CFG)), 0xA0); // INT_LEVEL | LATCH_INT_EN
     EXPECT_EQ(rig.model.reg(mpu6050::addr(Reg::INT_ENABLE)), 0x01);  // DATA_RDY_EN
-    ASSERT_TRUE(rig.driver.data_ready().ok()); // clear what bring-up left
+    ASSERT_TRUE(rig.driver.data_ready().ok());                       // clear what bring-up left
     EXPECT_TRUE(rig.model.int_pin_high()) << "idle level of an active-low pin";
     EXPECT_FALSE(rig.driver.data_ready().value());
     rig.clock.advance_us(rig.driver.sample_period_us());
@@ -225,7 +229,8 @@ TEST(Mpu6050BringUpMachine, StepsDoOneTransactionEachAndAskForTheDatasheetWaits)
     }
     ASSERT_EQ(s.kind, mpu6050::BringUpStep::Kind::Done);
     EXPECT_TRUE(rig.driver.ready());
-    EXPECT_EQ(steps, static_cast<int>(rig.transactions()) + 1) << "only the skipped FIFO step is idle";
+    EXPECT_EQ(steps, static_cast<int>(rig.transactions()) + 1)
+        << "only the skipped FIFO step is idle";
     EXPECT_EQ(waited, 100'000u + 100'000u + 10'000u + 5'000u); // reset, path reset, wake, 1 period
 }
 

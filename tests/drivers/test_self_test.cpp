@@ -18,8 +18,10 @@ TEST(Mpu6050FactoryTrim, MatchesTheRegisterMapFormulaForEveryCode) {
     for (int code = 1; code < 32; ++code) {
         const double g = 25.0 * 131.0 * std::pow(1.046, code - 1);
         const double a = 4096.0 * 0.34 * std::pow(0.92 / 0.34, (code - 1) / 30.0);
-        EXPECT_NEAR(mpu6050::gyro_factory_trim_lsb(static_cast<std::uint8_t>(code)), g, g * 2e-6) << code;
-        EXPECT_NEAR(mpu6050::accel_factory_trim_lsb(static_cast<std::uint8_t>(code)), a, a * 2e-6) << code;
+        EXPECT_NEAR(mpu6050::gyro_factory_trim_lsb(static_cast<std::uint8_t>(code)), g, g * 2e-6)
+            << code;
+        EXPECT_NEAR(mpu6050::accel_factory_trim_lsb(static_cast<std::uint8_t>(code)), a, a * 2e-6)
+            << code;
     }
     // Code 31 reaches 0.92 g at +-8 g by construction: 4096 * 0.92 LSB.
     EXPECT_NEAR(mpu6050::accel_factory_trim_lsb(31), 4096.0f * 0.92f, 0.05f);

@@ -133,8 +133,8 @@ TEST(ReplayBus, FirstMismatchNamesLineExpectedAndActualThenEverythingFails) {
     const std::uint8_t tx[1] = {0x3B};
     EXPECT_EQ(bus.write_read(0x68, tx, 1, rx, 6).error(), hal::I2cError::BusBusy);
     ASSERT_TRUE(bus.mismatch());
-    EXPECT_EQ(*bus.mismatch(),
-              "x.trace:7: expected `0x68 wr 3B 0000000000000000000000000000 ok`, got `0x68 wr 3B (read 6)`");
+    EXPECT_EQ(*bus.mismatch(), "x.trace:7: expected `0x68 wr 3B 0000000000000000000000000000 ok`, "
+                               "got `0x68 wr 3B (read 6)`");
     std::uint8_t full[14];
     EXPECT_FALSE(bus.write_read(0x68, tx, 1, full, 14).ok()) << "stays failed";
     EXPECT_FALSE(bus.finished_cleanly());

@@ -24,7 +24,7 @@ struct FakeI2c {
     static inline std::uint32_t sr1_extra = 0; ///< flags to add to SR1 (e.g. AF) once
     static inline bool busy = false;
     static inline hal::host::SimClock* clock = nullptr; ///< advanced 1 us per status poll
-    static inline bool nack_address = false; ///< AF after the next address byte
+    static inline bool nack_address = false;            ///< AF after the next address byte
     static inline bool address_next = false; ///< the next DR write is an address (after START)
     static inline std::deque<std::uint8_t> data;
 
@@ -70,9 +70,10 @@ struct FakeI2c {
         switch (a - BASE) {
         case r::CR1: {
             std::string e = "CR1";
-            for (const auto& [bit, name] : {std::pair{r::CR1_START, " START"}, std::pair{r::CR1_STOP, " STOP"},
-                                            std::pair{r::CR1_ACK, " ACK"}, std::pair{r::CR1_POS, " POS"},
-                                            std::pair{r::CR1_SWRST, " SWRST"}}) {
+            for (const auto& [bit, name] :
+                 {std::pair{r::CR1_START, " START"}, std::pair{r::CR1_STOP, " STOP"},
+                  std::pair{r::CR1_ACK, " ACK"}, std::pair{r::CR1_POS, " POS"},
+                  std::pair{r::CR1_SWRST, " SWRST"}}) {
                 if ((v & bit) != 0) {
                     e += name;
                 }
@@ -166,10 +167,10 @@ TEST_F(I2cV1, OneByteReadClearsAckBeforeAddrThenStopsInsideTheLock) {
     std::uint8_t rx = 0;
     ASSERT_TRUE(master.write_read(0x68, &reg, 1, &rx, 1).ok());
     EXPECT_EQ(rx, 0x68);
-    EXPECT_EQ(after_read_address(), (Log{"SR1",             // EV6: ADDR
-                                         "CR1",             // ACK = 0 before ADDR is cleared
-                                         "lock", "SR1", "SR2", "CR1 STOP", "unlock",
-                                         "SR1", "DR>"}));   // RxNE, the byte
+    EXPECT_EQ(after_read_address(),
+              (Log{"SR1", // EV6: ADDR
+                   "CR1", // ACK = 0 before ADDR is cleared
+                   "lock", "SR1", "SR2", "CR1 STOP", "unlock", "SR1", "DR>"})); // RxNE, the byte
 }
 
 TEST_F(I2cV1, TwoByteReadUsesPosAndReadsBothAfterBtfAndStop) {
@@ -179,12 +180,12 @@ TEST_F(I2cV1, TwoByteReadUsesPosAndReadsBothAfterBtfAndStop) {
     ASSERT_TRUE(master.write_read(0x68, &reg, 1, rx, 2).ok());
     EXPECT_EQ(rx[0], 0x12);
     EXPECT_EQ(rx[1], 0x34);
-    EXPECT_EQ(after_read_address(), (Log{"SR1",
-                                         "CR1 POS",         // ACK low, POS high, before ADDR clear
-                                         "SR1", "SR2",      // clear ADDR
-                                         "SR1",             // BTF: byte 1 in DR, byte 2 in shift
-                                         "lock", "CR1 STOP POS", "DR>", "DR>", "unlock",
-                                         "CR1"}));          // POS cleared again
+    EXPECT_EQ(after_read_address(),
+              (Log{"SR1",
+                   "CR1 POS",    // ACK low, POS high, before ADDR clear
+                   "SR1", "SR2", // clear ADDR
+                   "SR1",        // BTF: byte 1 in DR, byte 2 in shift
+                   "lock", "CR1 STOP POS", "DR>", "DR>", "unlock", "CR1"})); // POS cleared again
 }
 
 TEST_F(I2cV1, LongReadNacksTheLastByteViaBtfWithStopBetweenTheLastTwoReads) {
@@ -211,8 +212,8 @@ TEST_F(I2cV1, WriteEndsWithBtfThenStop) {
     const auto& l = FakeI2c::log;
     const auto first = std::find(l.begin(), l.end(), "DR<D0"); // 0x68 << 1, write
     ASSERT_NE(first, l.end());
-    EXPECT_EQ(Log(first, l.end()), (Log{"DR<D0", "SR1", "SR1", "SR2", "SR1", "DR<6B", "SR1", "DR<80",
-                                        "SR1", "CR1 STOP ACK"}));
+    EXPECT_EQ(Log(first, l.end()), (Log{"DR<D0", "SR1", "SR1", "SR2", "SR1", "DR<6B", "SR1",
+                                        "DR<80", "SR1", "CR1 STOP ACK"}));
 }
 
 TEST_F(I2cV1, AcknowledgeFailureOnTheAddressIsAnAddressNackWithStop) {
@@ -238,7 +239,8 @@ TEST_F(I2cV1, BusyBusBeforeStartIsBusBusyWithinTheTimeLimit) {
     EXPECT_EQ(s.error(), hal::I2cError::BusBusy);
     // 20 byte times at 400 kHz: 20 * 23 us.
     EXPECT_NEAR(static_cast<double>(clock.now_us() - t0), 460.0, 3.0);
-    EXPECT_EQ(std::count(FakeI2c::log.begin(), FakeI2c::log.end(), "CR1 START ACK"), 0) << "no START";
+    EXPECT_EQ(std::count(FakeI2c::log.begin(), FakeI2c::log.end(), "CR1 START ACK"), 0)
+        << "no START";
 }
 
 TEST_F(I2cV1, RecoveryPulsesSclUntilSdaIsReleasedThenStopsAndResets) {

@@ -11,8 +11,8 @@ namespace {
 
 using hal::host::Mpu6050Model;
 using hal::host::SimClock;
-using mpu6050::Reg;
 using mpu6050::addr;
+using mpu6050::Reg;
 
 class Model : public ::testing::Test {
   protected:
@@ -32,9 +32,7 @@ class Model : public ::testing::Test {
         const std::uint8_t tx[2] = {addr(r), v};
         EXPECT_TRUE(model.write(0x68, tx, 2).ok());
     }
-    void wake() {
-        write(Reg::PWR_MGMT_1, 0x01);
-    }
+    void wake() { write(Reg::PWR_MGMT_1, 0x01); }
 
     SimClock clock;
     Mpu6050Model model{clock};
@@ -123,7 +121,8 @@ TEST_F(Model, SamplesAtTheConfiguredRateInBigEndian) {
     EXPECT_EQ(model.samples_served(), 1u);
     EXPECT_TRUE(model.stream_finished());
     clock.advance_us(100'000);
-    EXPECT_EQ(burst(Reg::ACCEL_XOUT_H, 2), (std::vector<std::uint8_t>{0xFF, 0xFE})) << "last sample stays";
+    EXPECT_EQ(burst(Reg::ACCEL_XOUT_H, 2), (std::vector<std::uint8_t>{0xFF, 0xFE}))
+        << "last sample stays";
 }
 
 TEST_F(Model, EightKilohertzWithTheDlpfOff) {
@@ -135,7 +134,8 @@ TEST_F(Model, EightKilohertzWithTheDlpfOff) {
 
 TEST_F(Model, TimedStreamAppearsAtItsOwnTimes) {
     wake();
-    model.serve({{1, 0, 0, 0, 0, 0, 0}, {2, 0, 0, 0, 0, 0, 0}, {3, 0, 0, 0, 0, 0, 0}}, {0, 1500, 9000});
+    model.serve({{1, 0, 0, 0, 0, 0, 0}, {2, 0, 0, 0, 0, 0, 0}, {3, 0, 0, 0, 0, 0, 0}},
+                {0, 1500, 9000});
     EXPECT_EQ(burst(Reg::ACCEL_XOUT_H, 2)[1], 1);
     clock.advance_us(1499);
     EXPECT_EQ(burst(Reg::ACCEL_XOUT_H, 2)[1], 1);
@@ -152,8 +152,10 @@ TEST_F(Model, FifoIsAQueueOfWholePacketsThatRepeatsItsLastByteWhenEmpty) {
     model.serve({{0x0102, 0x0304, 0x0506, 0, 0, 0, 0}, {0x1112, 0x1314, 0x1516, 0, 0, 0, 0}});
     clock.advance_us(2 * model.sample_period_us());
     EXPECT_EQ(burst(Reg::FIFO_COUNTH, 2), (std::vector<std::uint8_t>{0, 12}));
-    EXPECT_EQ(burst(Reg::FIFO_R_W, 6), (std::vector<std::uint8_t>{1, 2, 3, 4, 5, 6})) << "no auto-increment";
-    EXPECT_EQ(burst(Reg::FIFO_R_W, 8), (std::vector<std::uint8_t>{0x11, 0x12, 0x13, 0x14, 0x15, 0x16, 0x16, 0x16}));
+    EXPECT_EQ(burst(Reg::FIFO_R_W, 6), (std::vector<std::uint8_t>{1, 2, 3, 4, 5, 6}))
+        << "no auto-increment";
+    EXPECT_EQ(burst(Reg::FIFO_R_W, 8),
+              (std::vector<std::uint8_t>{0x11, 0x12, 0x13, 0x14, 0x15, 0x16, 0x16, 0x16}));
     EXPECT_EQ(burst(Reg::FIFO_COUNTH, 2), (std::vector<std::uint8_t>{0, 0}));
 }
 
@@ -164,7 +166,8 @@ TEST_F(Model, FifoOverflowDropsTheOldestAndSetsTheFlag) {
     write(Reg::USER_CTRL, mpu6050::user_ctrl::FIFO_EN);
     clock.advance_us(100 * model.sample_period_us());
     EXPECT_EQ(burst(Reg::FIFO_COUNTH, 2), (std::vector<std::uint8_t>{0x04, 0x00})) << "1024 bytes";
-    EXPECT_EQ(read(Reg::INT_STATUS) & mpu6050::int_status::FIFO_OFLOW_INT, mpu6050::int_status::FIFO_OFLOW_INT);
+    EXPECT_EQ(read(Reg::INT_STATUS) & mpu6050::int_status::FIFO_OFLOW_INT,
+              mpu6050::int_status::FIFO_OFLOW_INT);
     EXPECT_EQ(read(Reg::INT_STATUS), 0) << "cleared by the read";
 }
 

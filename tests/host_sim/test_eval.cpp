@@ -13,7 +13,8 @@ TEST(InclinationError, IgnoresHeadingAndMeasuresTilt) {
     const double id[4] = {1, 0, 0, 0};
     const double yaw[4] = {std::cos(0.6), 0, 0, std::sin(0.6)}; // 68.8 deg about earth z
     EXPECT_NEAR(imu_sim::inclination_error_deg(yaw, id), 0.0, 1e-9);
-    const double tilt[4] = {std::cos(10 * PI / 360), std::sin(10 * PI / 360), 0, 0}; // 10 deg about x
+    const double tilt[4] = {std::cos(10 * PI / 360), std::sin(10 * PI / 360), 0,
+                            0}; // 10 deg about x
     EXPECT_NEAR(imu_sim::inclination_error_deg(tilt, id), 10.0, 1e-9);
     const double scaled[4] = {2 * tilt[0], 2 * tilt[1], 0, 0}; // normalised first
     EXPECT_NEAR(imu_sim::inclination_error_deg(scaled, id), 10.0, 1e-9);
@@ -33,7 +34,8 @@ TEST(Evaluate, ScoresOnlyMovingRowsWithFiniteTruth) {
     auto f = three_rows();
     f.rows[2].qw = std::nan("");
     const double s = std::sin(5 * PI / 360), c = std::cos(5 * PI / 360);
-    const std::vector<imu_sim::EstimateRow> est = {{0, 1, 0, 0, 0}, {0.01, c, s, 0, 0}, {0.02, 0, 0, 0, 0}};
+    const std::vector<imu_sim::EstimateRow> est = {
+        {0, 1, 0, 0, 0}, {0.01, c, s, 0, 0}, {0.02, 0, 0, 0, 0}};
     const auto r = imu_sim::evaluate(f, est);
     ASSERT_TRUE(r.error.empty()) << r.error;
     EXPECT_EQ(r.samples_used, 1u);
@@ -43,7 +45,8 @@ TEST(Evaluate, ScoresOnlyMovingRowsWithFiniteTruth) {
 TEST(Evaluate, RejectsRowCountMismatchAndZeroQuaternions) {
     const auto f = three_rows();
     EXPECT_FALSE(imu_sim::evaluate(f, {{0, 1, 0, 0, 0}}).error.empty());
-    const std::vector<imu_sim::EstimateRow> est = {{0, 1, 0, 0, 0}, {0.01, 0, 0, 0, 0}, {0.02, 1, 0, 0, 0}};
+    const std::vector<imu_sim::EstimateRow> est = {
+        {0, 1, 0, 0, 0}, {0.01, 0, 0, 0, 0}, {0.02, 1, 0, 0, 0}};
     EXPECT_NE(imu_sim::evaluate(f, est).error.find("row 2"), std::string::npos);
 }
 

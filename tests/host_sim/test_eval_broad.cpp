@@ -36,7 +36,8 @@ double rmse(const imu_sim::SampleFile& f, imu_sim::FilterKind kind) {
 TEST(BroadAccuracy, SixTrialTableMeetsTheTargets) {
     double robust_sum = 0.0;
     for (const Trial& t : TRIALS) {
-        const auto loaded = imu_sim::load_sample_csv(std::string(SHARED_DATA_DIR) + "/broad/" + t.file);
+        const auto loaded =
+            imu_sim::load_sample_csv(std::string(SHARED_DATA_DIR) + "/broad/" + t.file);
         ASSERT_TRUE(loaded.file) << loaded.error;
         const double classic = rmse(*loaded.file, imu_sim::FilterKind::classic);
         const double robust = rmse(*loaded.file, imu_sim::FilterKind::robust);
@@ -57,8 +58,8 @@ TEST(BroadAccuracy, SixTrialTableMeetsTheTargets) {
 
 TEST(BroadAccuracy, ClassicOnTrial02MatchesTheIndependentFloat64Figure) {
     // README cross-check column "Madgwick f64 beta=0.033": 0.606 (exact sqrt, as here).
-    const auto loaded = imu_sim::load_sample_csv(std::string(SHARED_DATA_DIR) +
-                                                 "/broad/broad_02_undisturbed_slow_rotation_B.csv.gz");
+    const auto loaded = imu_sim::load_sample_csv(
+        std::string(SHARED_DATA_DIR) + "/broad/broad_02_undisturbed_slow_rotation_B.csv.gz");
     ASSERT_TRUE(loaded.file) << loaded.error;
     EXPECT_NEAR(rmse(*loaded.file, imu_sim::FilterKind::classic), 0.606, 0.001);
 }

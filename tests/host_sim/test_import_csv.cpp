@@ -67,7 +67,8 @@ TEST(CsvImport, BroadRowsBecomeBurstsWithTheirExactRegisterBytes) {
 }
 
 TEST(CsvImport, RealMpu6050RowsKeepTheirIrregularTimes) {
-    expect_rows_in_trace(DATA + "/mpu6050_real/sunsided_rotate-ccw-around-y-pointing-left.csv.gz", 100, 2000);
+    expect_rows_in_trace(DATA + "/mpu6050_real/sunsided_rotate-ccw-around-y-pointing-left.csv.gz",
+                         100, 2000);
 }
 
 TEST(CsvImport, ImportedTraceReplaysStrictlyThroughAFreshDriver) {
@@ -100,9 +101,11 @@ TEST(CsvImport, ReportsAnUnreadableFileAndAnEmptyRange) {
     EXPECT_EQ(missing.error.rfind("/nonexistent.csv: cannot open", 0), 0u) << missing.error;
     imu_sim::CsvImportOptions o;
     o.first_row = 1'000'000;
-    const auto past = imu_sim::import_csv_file(DATA + "/mpu6050_real/sunsided_unmoved-with-x-pointing-forward.csv.gz", o);
+    const auto past = imu_sim::import_csv_file(
+        DATA + "/mpu6050_real/sunsided_unmoved-with-x-pointing-forward.csv.gz", o);
     EXPECT_FALSE(past.trace);
-    EXPECT_NE(past.error.find("expected at least one row from row 1000000, the file has 12243"), std::string::npos)
+    EXPECT_NE(past.error.find("expected at least one row from row 1000000, the file has 12243"),
+              std::string::npos)
         << past.error;
 }
 

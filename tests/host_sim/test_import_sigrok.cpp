@@ -32,7 +32,8 @@ std::string txn_body(const hal::host::TraceRecord& r) {
     std::string s = std::string(a) + " ";
     switch (r.op) {
     case hal::host::TraceOp::Write: return s + "W[" + bytes_txn(r.tx) + "] P";
-    case hal::host::TraceOp::WriteRead: return s + "W[" + bytes_txn(r.tx) + "] Sr R[" + bytes_txn(r.rx) + "]N P";
+    case hal::host::TraceOp::WriteRead:
+        return s + "W[" + bytes_txn(r.tx) + "] Sr R[" + bytes_txn(r.rx) + "]N P";
     case hal::host::TraceOp::Read: return s + "R[" + bytes_txn(r.rx) + "]N P";
     case hal::host::TraceOp::Recover: return s + "recover";
     }
@@ -65,7 +66,8 @@ TEST_P(RealCapture, ImportsEveryTransactionAsTheTxnFileListsIt) {
         EXPECT_NEAR(static_cast<double>(rec.t_us) / 1e6, t, 1.5e-6) << line;
         if (rec.status.kind == hal::host::TraceStatus::Kind::Malformed) {
             EXPECT_EQ(line.substr(space + 1), "0x00 R[] Sr R[10]N P");
-            EXPECT_NE(rec.comment.find("events S R(00) A Sr R(15) A D(10) N P"), std::string::npos) << rec.comment;
+            EXPECT_NE(rec.comment.find("events S R(00) A Sr R(15) A D(10) N P"), std::string::npos)
+                << rec.comment;
             ++counts[-1];
             continue;
         }
@@ -83,13 +85,14 @@ TEST_P(RealCapture, ImportsEveryTransactionAsTheTxnFileListsIt) {
 
 INSTANTIATE_TEST_SUITE_P(
     SigrokDumps, RealCapture,
-    ::testing::Values(Capture{"trekstor_ebr30_a_i2c_0x15", 4e6, {{0x15, 21}, {0x34, 39}, {0x51, 6}}},
-                      Capture{"trekstor_ebr30_a_i2c_30s", 4e6, {{0x15, 293}, {0x34, 506}, {0x51, 36}, {-1, 1}}},
-                      Capture{"wii_nunchuk_init_reg_3xdata", 1e6, {{0x52, 7}}},
-                      Capture{"wii_nunchuk_orientation_horizontal_left", 1e6, {{0x52, 1}}},
-                      Capture{"wii_nunchuk_orientation_horizontal_right", 1e6, {{0x52, 1}}},
-                      Capture{"wii_nunchuk_orientation_vertical_top", 1e6, {{0x52, 1}}},
-                      Capture{"wii_nunchuk_orientation_vertical_bottom", 1e6, {{0x52, 1}}}),
+    ::testing::Values(
+        Capture{"trekstor_ebr30_a_i2c_0x15", 4e6, {{0x15, 21}, {0x34, 39}, {0x51, 6}}},
+        Capture{"trekstor_ebr30_a_i2c_30s", 4e6, {{0x15, 293}, {0x34, 506}, {0x51, 36}, {-1, 1}}},
+        Capture{"wii_nunchuk_init_reg_3xdata", 1e6, {{0x52, 7}}},
+        Capture{"wii_nunchuk_orientation_horizontal_left", 1e6, {{0x52, 1}}},
+        Capture{"wii_nunchuk_orientation_horizontal_right", 1e6, {{0x52, 1}}},
+        Capture{"wii_nunchuk_orientation_vertical_top", 1e6, {{0x52, 1}}},
+        Capture{"wii_nunchuk_orientation_vertical_bottom", 1e6, {{0x52, 1}}}),
     [](const ::testing::TestParamInfo<Capture>& p) { return std::string(p.param.stem); });
 
 TEST(SigrokImport, ReportsTheGlitchWithFileLineAndTime) {
@@ -111,7 +114,10 @@ TEST(SigrokImport, ReportsTheGlitchWithFileLineAndTime) {
         }
     }
     ASSERT_GT(start_line, 0);
-    EXPECT_EQ(r.warnings[0].rfind(path + ":" + std::to_string(start_line) + ": malformed transaction at t=17.885545 s", 0), 0u)
+    EXPECT_EQ(r.warnings[0].rfind(path + ":" + std::to_string(start_line) +
+                                      ": malformed transaction at t=17.885545 s",
+                                  0),
+              0u)
         << r.warnings[0];
     EXPECT_EQ(r.trace->meta("malformed").value_or(""), "1");
     EXPECT_EQ(r.trace->meta("devices").value_or(""), "0x15 0x34 0x51");
@@ -121,18 +127,21 @@ TEST(SigrokImport, AddressFilterKeepsOneDeviceAndTheMalformedGroup) {
     imu_sim::SigrokImportOptions o;
     o.samplerate_hz = 4e6;
     o.address = 0x51;
-    const auto r = imu_sim::import_sigrok_file(CAPTURES + "trekstor_ebr30_a_i2c_30s.decoded.txt", o);
+    const auto r =
+        imu_sim::import_sigrok_file(CAPTURES + "trekstor_ebr30_a_i2c_30s.decoded.txt", o);
     ASSERT_TRUE(r.trace);
     EXPECT_EQ(r.trace->records.size(), 37u);
     for (const auto& rec : r.trace->records) {
-        EXPECT_TRUE(rec.address == 0x51 || rec.status.kind == hal::host::TraceStatus::Kind::Malformed);
+        EXPECT_TRUE(rec.address == 0x51 ||
+                    rec.status.kind == hal::host::TraceStatus::Kind::Malformed);
     }
 }
 
 TEST(SigrokImport, AddressNackAndDataNackBecomeStatuses) {
-    const std::string text = "0-0 i2c-1: Start\n1-2 i2c-1: Address write: 68\n3-4 i2c-1: NACK\n5-5 i2c-1: Stop\n"
-                             "10-10 i2c-1: Start\n11-12 i2c-1: Address write: 68\n13-14 i2c-1: ACK\n"
-                             "15-16 i2c-1: Data write: 6B\n17-18 i2c-1: NACK\n19-19 i2c-1: Stop\n";
+    const std::string text =
+        "0-0 i2c-1: Start\n1-2 i2c-1: Address write: 68\n3-4 i2c-1: NACK\n5-5 i2c-1: Stop\n"
+        "10-10 i2c-1: Start\n11-12 i2c-1: Address write: 68\n13-14 i2c-1: ACK\n"
+        "15-16 i2c-1: Data write: 6B\n17-18 i2c-1: NACK\n19-19 i2c-1: Stop\n";
     imu_sim::SigrokImportOptions o;
     o.samplerate_hz = 1e6;
     const auto r = imu_sim::import_sigrok_text(text, "n.txt", o);
@@ -162,26 +171,35 @@ TEST_P(SigrokImportRejects, WithFileLineAndWhatWasExpected) {
 INSTANTIATE_TEST_SUITE_P(
     Malformed, SigrokImportRejects,
     ::testing::Values(
-        BadInput{"NoRate", "0-0 i2c-1: Start\n", 0.0, "in.txt: expected the capture's sample rate (--samplerate HZ, > 0)"},
-        BadInput{"Empty", "", 1e6, "in.txt:1: expected at least one I2C transaction, found end of input"},
+        BadInput{"NoRate", "0-0 i2c-1: Start\n", 0.0,
+                 "in.txt: expected the capture's sample rate (--samplerate HZ, > 0)"},
+        BadInput{"Empty", "", 1e6,
+                 "in.txt:1: expected at least one I2C transaction, found end of input"},
         BadInput{"NotSigrok", "hello world\n", 1e6,
-                 "in.txt:1: expected 'START-END i2c-N: ANNOTATION' (sigrok-cli -A i2c=... --protocol-decoder-samplenum), found 'hello world'"},
-        BadInput{"DataBeforeStart", "1-2 i2c-1: Data write: 01\n", 1e6, "in.txt:1: expected 'Start' before 'Data write: 01'"},
+                 "in.txt:1: expected 'START-END i2c-N: ANNOTATION' (sigrok-cli -A i2c=... "
+                 "--protocol-decoder-samplenum), found 'hello world'"},
+        BadInput{"DataBeforeStart", "1-2 i2c-1: Data write: 01\n", 1e6,
+                 "in.txt:1: expected 'Start' before 'Data write: 01'"},
         BadInput{"BadHex", "0-0 i2c-1: Start\n1-2 i2c-1: Address write: 6G\n", 1e6,
                  "in.txt:2: expected two hex digits after 'Address write: ', found '6G'"},
         BadInput{"UnknownAnnotation", "0-0 i2c-1: Start\n1-2 i2c-1: Bit 7\n", 1e6,
-                 "in.txt:2: expected an I2C annotation (Start, Start repeat, Stop, ACK, NACK, Address read/write: XX, Data read/write: XX), found 'Bit 7'"}),
+                 "in.txt:2: expected an I2C annotation (Start, Start repeat, Stop, ACK, NACK, "
+                 "Address read/write: XX, Data read/write: XX), found 'Bit 7'"}),
     [](const ::testing::TestParamInfo<BadInput>& p) { return std::string(p.param.name); });
 
 TEST(SigrokImport, UnterminatedTransactionIsKeptAsMalformed) {
     imu_sim::SigrokImportOptions o;
     o.samplerate_hz = 1e6;
-    const auto r = imu_sim::import_sigrok_text("5-5 i2c-1: Start\n6-7 i2c-1: Address read: 52\n8-9 i2c-1: ACK\n"
-                                               "10-11 i2c-1: Data read: 01\n", "u.txt", o);
+    const auto r = imu_sim::import_sigrok_text(
+        "5-5 i2c-1: Start\n6-7 i2c-1: Address read: 52\n8-9 i2c-1: ACK\n"
+        "10-11 i2c-1: Data read: 01\n",
+        "u.txt", o);
     ASSERT_TRUE(r.trace) << r.error;
     ASSERT_EQ(r.warnings.size(), 1u);
-    EXPECT_NE(r.warnings[0].find("u.txt:1: malformed transaction at t=0.000005 s (end of input before STOP)"),
-              std::string::npos) << r.warnings[0];
+    EXPECT_NE(r.warnings[0].find(
+                  "u.txt:1: malformed transaction at t=0.000005 s (end of input before STOP)"),
+              std::string::npos)
+        << r.warnings[0];
 }
 
 } // namespace

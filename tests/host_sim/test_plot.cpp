@@ -38,7 +38,7 @@ TEST(SvgPlot, NanBreaksTheLineAndSpikesSurviveTheReduction) {
         s.y.push_back(i == 7000 ? 50.0 : (i == 3000 ? std::nan("") : 0.0));
     }
     const std::string svg = imu_sim::svg::render("t", {{"p", "deg", {s}}}, 800, 200);
-    EXPECT_EQ(count(svg, "<polyline"), 2U); // split at the nan
+    EXPECT_EQ(count(svg, "<polyline"), 2U);         // split at the nan
     EXPECT_NE(svg.find(">50<"), std::string::npos); // the spike sets the y range: a 50 tick
 }
 
@@ -49,7 +49,8 @@ TEST(SvgPlot, EscapesTextSoTheDocumentStaysWellFormed) {
 
 TEST(Truth, LoadsAnOrientationCsvWithEveryRowScored) {
     const std::string path = testing::TempDir() + "truth_orientation.csv";
-    std::ofstream(path) << "t_s,qw,qx,qy,qz\n0,1,0,0,0\n0.5,0.7071067811865476,0.7071067811865476,0,0\n";
+    std::ofstream(path)
+        << "t_s,qw,qx,qy,qz\n0,1,0,0,0\n0.5,0.7071067811865476,0.7071067811865476,0,0\n";
     imu_sim::SampleFile truth;
     std::string error;
     ASSERT_TRUE(imu_sim::load_truth(path, truth, error)) << error;
@@ -61,9 +62,9 @@ TEST(Truth, LoadsAnOrientationCsvWithEveryRowScored) {
 TEST(Truth, LoadsTheSharedSampleCsvFormat) {
     imu_sim::SampleFile truth;
     std::string error;
-    ASSERT_TRUE(imu_sim::load_truth(
-        std::string(SHARED_DATA_DIR) + "/broad/broad_27_disturbed_phone_vibration_B.csv.gz", truth,
-        error))
+    ASSERT_TRUE(imu_sim::load_truth(std::string(SHARED_DATA_DIR) +
+                                        "/broad/broad_27_disturbed_phone_vibration_B.csv.gz",
+                                    truth, error))
         << error;
     EXPECT_EQ(truth.rows.size(), 54952U); // shared/data/broad/README.md
 }

@@ -33,8 +33,8 @@ const std::string GOOD_HEADER = "# title line without a key\n"
 
 TEST(SampleCsv, LoadsBroadTrialWithHeaderValuesAndFirstRows) {
     const auto start = std::chrono::steady_clock::now();
-    const auto result =
-        imu_sim::load_sample_csv(DATA + "/broad/broad_08_undisturbed_fast_rotation_with_breaks_A.csv.gz");
+    const auto result = imu_sim::load_sample_csv(
+        DATA + "/broad/broad_08_undisturbed_fast_rotation_with_breaks_A.csv.gz");
     const double elapsed_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     ASSERT_TRUE(result.file) << result.error;
@@ -117,8 +117,9 @@ TEST(SampleCsv, ReadsMpu6050RealFirstRowExactly) {
 }
 
 TEST(SampleCsv, ReadsPlainUncompressedText) {
-    const auto path = write_file("plain.csv", GOOD_HEADER + "0.0,1,-2,3,-4,5,-6,7,1,0,0,0,1\n"
-                                                            "0.01,-32768,32767,0,0,0,0,0,nan,nan,nan,nan,0\n");
+    const auto path =
+        write_file("plain.csv", GOOD_HEADER + "0.0,1,-2,3,-4,5,-6,7,1,0,0,0,1\n"
+                                              "0.01,-32768,32767,0,0,0,0,0,nan,nan,nan,nan,0\n");
     const auto result = imu_sim::load_sample_csv(path);
     ASSERT_TRUE(result.file) << result.error;
     ASSERT_EQ(result.file->rows.size(), 2u);
@@ -161,13 +162,16 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(
         BadCase{"empty", "", "1: expected the column header"},
         BadCase{"no_rows", GOOD_HEADER, "6: expected at least one sample row"},
-        BadCase{"missing_rate", "# accel_fs_g: 2\n# gyro_fs_dps: 250\n" + std::string(imu_sim::SAMPLE_CSV_COLUMNS) + "\n",
+        BadCase{"missing_rate",
+                "# accel_fs_g: 2\n# gyro_fs_dps: 250\n" + std::string(imu_sim::SAMPLE_CSV_COLUMNS) +
+                    "\n",
                 "3: expected a '# sample_rate_hz: VALUE'"},
         BadCase{"bad_rate", "# sample_rate_hz: fast\n", "1: sample_rate_hz: expected a positive"},
         BadCase{"bad_fs", "# accel_fs_g: 3\n", "1: accel_fs_g: expected 2, 4, 8 or 16"},
         BadCase{"bad_gyro_fs", "# gyro_fs_dps: 2000.5\n", "1: gyro_fs_dps: expected 250"},
         BadCase{"wrong_columns", "# x: y\nt,ax\n", "2: expected the column header"},
-        BadCase{"too_few_fields", GOOD_HEADER + "0,1,2,3\n", "6: expected 13 comma-separated fields"},
+        BadCase{"too_few_fields", GOOD_HEADER + "0,1,2,3\n",
+                "6: expected 13 comma-separated fields"},
         BadCase{"too_many_fields", GOOD_HEADER + "0,1,2,3,4,5,6,7,1,0,0,0,0,9\n", "found 14"},
         BadCase{"int_overflow", GOOD_HEADER + "0,32768,2,3,4,5,6,7,1,0,0,0,0\n",
                 "6: column 'ax': expected an integer in [-32768, 32767], found '32768'"},
@@ -179,10 +183,12 @@ INSTANTIATE_TEST_SUITE_P(
                 "column 'qw': expected a number or nan"},
         BadCase{"bad_flag", GOOD_HEADER + "0,1,2,3,4,5,6,7,1,0,0,0,2\n",
                 "column 'moving': expected 0 or 1, found '2'"},
-        BadCase{"time_backwards", GOOD_HEADER + "1,1,2,3,4,5,6,7,1,0,0,0,0\n0.5,1,2,3,4,5,6,7,1,0,0,0,0\n",
+        BadCase{"time_backwards",
+                GOOD_HEADER + "1,1,2,3,4,5,6,7,1,0,0,0,0\n0.5,1,2,3,4,5,6,7,1,0,0,0,0\n",
                 "7: column 't_s': expected a time not before"},
         BadCase{"nul_byte", GOOD_HEADER + std::string("0,1,2\0,3\n", 9), "6: expected text"},
-        BadCase{"long_line", GOOD_HEADER + std::string(70000, '1') + "\n", "6: expected a line shorter"}),
+        BadCase{"long_line", GOOD_HEADER + std::string(70000, '1') + "\n",
+                "6: expected a line shorter"}),
     [](const ::testing::TestParamInfo<BadCase>& p) { return std::string(p.param.name); });
 
 TEST(SampleCsv, ReportsMissingFileWithItsPath) {

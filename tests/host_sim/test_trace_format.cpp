@@ -74,20 +74,24 @@ const std::string H = "imu-trace 1\n";
 INSTANTIATE_TEST_SUITE_P(
     Malformed, TraceFormatRejects,
     ::testing::Values(
-        Bad{"EmptyFile", "", "t.trace:1: expected the header line 'imu-trace 1', found end of file"},
+        Bad{"EmptyFile", "",
+            "t.trace:1: expected the header line 'imu-trace 1', found end of file"},
         Bad{"NoHeader", "0.0 0x68 wr 75 68 ok\n",
             "t.trace:1: expected the header line 'imu-trace 1', found '0.0 0x68 wr 75 68 ok'"},
         Bad{"FutureVersion", "imu-trace 2\n", "t.trace:1: expected trace version 1, found '2'"},
         Bad{"TruncatedLine", H + "0.0 0x68 wr 75\n",
             "t.trace:2: expected 6 fields 'TIME ADDR OP TX RX STATUS', found 4 fields"},
         Bad{"TruncatedHex", H + "0.0 0x68 wr 75 6 ok\n",
-            "t.trace:2: expected bytes read as pairs of hex digits or '-', found '6' (odd number of digits)"},
+            "t.trace:2: expected bytes read as pairs of hex digits or '-', found '6' (odd number "
+            "of digits)"},
         Bad{"BadHexDigit", H + "0.0 0x68 w 6BZ0 - ok\n",
-            "t.trace:2: expected bytes written as hex digits, found '6BZ0' (bad digit at column 3)"},
+            "t.trace:2: expected bytes written as hex digits, found '6BZ0' (bad digit at column "
+            "3)"},
         Bad{"UnknownOp", H + "0.0 0x68 rw 75 68 ok\n",
             "t.trace:2: expected an operation w, wr, r or recover, found 'rw'"},
         Bad{"UnknownStatus", H + "0.0 0x68 wr 75 68 fine\n",
-            "t.trace:2: expected a status ok, addr_nack, data_nack, timeout, bus_busy, arb_lost or malformed, found 'fine'"},
+            "t.trace:2: expected a status ok, addr_nack, data_nack, timeout, bus_busy, arb_lost or "
+            "malformed, found 'fine'"},
         Bad{"HugeLength", H + "0.0 0x68 wr 74 " + std::string(2 * 4097, 'A') + " ok\n",
             "t.trace:2: expected bytes read of at most 4096 bytes, found 4097 bytes"},
         Bad{"HugeLine", H + std::string(20000, ' ') + "\n",
@@ -97,9 +101,11 @@ INSTANTIATE_TEST_SUITE_P(
         Bad{"DecimalAddress", H + "0.0 104 wr 75 68 ok\n",
             "t.trace:2: expected a 7-bit address 0x00..0x7F, found '104'"},
         Bad{"BadTime", H + "1e3 0x68 wr 75 68 ok\n",
-            "t.trace:2: expected a time in seconds with at most 6 decimals (e.g. 0.012500), found '1e3'"},
+            "t.trace:2: expected a time in seconds with at most 6 decimals (e.g. 0.012500), found "
+            "'1e3'"},
         Bad{"NanosecondTime", H + "0.0000001 0x68 wr 75 68 ok\n",
-            "t.trace:2: expected a time in seconds with at most 6 decimals (e.g. 0.012500), found '0.0000001'"},
+            "t.trace:2: expected a time in seconds with at most 6 decimals (e.g. 0.012500), found "
+            "'0.0000001'"},
         Bad{"TimeBackwards", H + "1.0 0x68 wr 75 68 ok\n0.5 0x68 wr 75 68 ok\n",
             "t.trace:3: expected a time not before the previous transaction's, found '0.5'"},
         Bad{"MetadataAfterData", H + "0.0 0x68 wr 75 68 ok\n@device: x\n",

@@ -10,7 +10,9 @@
 
 namespace {
 
-void put(const char* text) { board::console().write(text); }
+void put(const char* text) {
+    board::console().write(text);
+}
 
 void put_hex(const char* label, std::uint32_t value) {
     char text[12] = {};
@@ -58,23 +60,27 @@ extern "C" [[noreturn]] __attribute__((used)) void fault_report(const std::uint3
 
 // Both handlers find the frame on the stack that was active (EXC_RETURN bit 2: 0 = MSP,
 // 1 = PSP) and tail-call fault_report. Written for Armv6-M, so it also assembles for the M0.
-#define FAULT_TRAMPOLINE(KIND)                                                                    \
-    __asm volatile("movs r0, #4\n\t"                                                              \
-                   "mov r1, lr\n\t"                                                               \
-                   "tst r0, r1\n\t"                                                               \
-                   "beq 1f\n\t"                                                                   \
-                   "mrs r0, psp\n\t"                                                              \
-                   "b 2f\n"                                                                       \
-                   "1:\n\t"                                                                       \
-                   "mrs r0, msp\n"                                                                \
-                   "2:\n\t"                                                                       \
-                   "movs r1, #" #KIND "\n\t"                                                      \
-                   "ldr r2, =fault_report\n\t"                                                    \
-                   "bx r2\n\t"                                                                    \
+#define FAULT_TRAMPOLINE(KIND)                                                                     \
+    __asm volatile("movs r0, #4\n\t"                                                               \
+                   "mov r1, lr\n\t"                                                                \
+                   "tst r0, r1\n\t"                                                                \
+                   "beq 1f\n\t"                                                                    \
+                   "mrs r0, psp\n\t"                                                               \
+                   "b 2f\n"                                                                        \
+                   "1:\n\t"                                                                        \
+                   "mrs r0, msp\n"                                                                 \
+                   "2:\n\t"                                                                        \
+                   "movs r1, #" #KIND "\n\t"                                                       \
+                   "ldr r2, =fault_report\n\t"                                                     \
+                   "bx r2\n\t"                                                                     \
                    ".ltorg\n")
 
-extern "C" __attribute__((naked)) void HardFault_Handler() { FAULT_TRAMPOLINE(0); }
-extern "C" __attribute__((naked)) void Default_Handler() { FAULT_TRAMPOLINE(1); }
+extern "C" __attribute__((naked)) void HardFault_Handler() {
+    FAULT_TRAMPOLINE(0);
+}
+extern "C" __attribute__((naked)) void Default_Handler() {
+    FAULT_TRAMPOLINE(1);
+}
 
 // Every other exception the firmware does not handle is reported as unexpected. A board or a
 // driver overrides one by defining the handler (SysTick_Handler: hal/cortex_m/systick.cpp).

@@ -32,10 +32,10 @@ template <std::size_t IrqCount> struct VectorTable {
 /// is polled and enables no device interrupt.
 template <std::size_t IrqCount> constexpr VectorTable<IrqCount> make_vector_table() {
     VectorTable<IrqCount> table{_estack,
-                                {Reset_Handler, NMI_Handler, HardFault_Handler,
-                                 MemManage_Handler, BusFault_Handler, UsageFault_Handler, nullptr,
-                                 nullptr, nullptr, nullptr, SVC_Handler, DebugMon_Handler, nullptr,
-                                 PendSV_Handler, SysTick_Handler},
+                                {Reset_Handler, NMI_Handler, HardFault_Handler, MemManage_Handler,
+                                 BusFault_Handler, UsageFault_Handler, nullptr, nullptr, nullptr,
+                                 nullptr, SVC_Handler, DebugMon_Handler, nullptr, PendSV_Handler,
+                                 SysTick_Handler},
                                 {}};
     for (std::size_t i = 0; i < IrqCount; ++i) {
         table.irq[i] = Default_Handler;

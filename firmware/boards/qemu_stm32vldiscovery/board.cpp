@@ -27,16 +27,26 @@ constexpr hal::stm32::ClockTree kTree{hal::stm32::ClockSource::Emulated,
 __attribute__((section(".isr_vector"), used)) const VectorTable<56> g_vectors =
     make_vector_table<56>();
 
-const Identity& identity() { return kIdentity; }
-const hal::stm32::ClockTree& clock_tree() { return kTree; }
-hal::stm32::Usart& console() { return g_console; }
-hal::cortex_m::SysTickClock& clock() { return g_clock; }
+const Identity& identity() {
+    return kIdentity;
+}
+const hal::stm32::ClockTree& clock_tree() {
+    return kTree;
+}
+hal::stm32::Usart& console() {
+    return g_console;
+}
+hal::cortex_m::SysTickClock& clock() {
+    return g_clock;
+}
 
 void init() {
     (void)g_clock.start(kTree.sysclk_hz);
     (void)g_console.configure(kTree.apb2_hz, kConsoleBaud);
 }
 
-void exit(int code) { hal::semihosting::exit(code); }
+void exit(int code) {
+    hal::semihosting::exit(code);
+}
 
 } // namespace board

@@ -22,18 +22,25 @@ hal::stm32::ClockTree g_tree{hal::stm32::ClockSource::Hsi, hal::stm32::ClockFaul
 __attribute__((section(".isr_vector"), used)) const VectorTable<43> g_vectors =
     make_vector_table<43>();
 
-const Identity& identity() { return kIdentity; }
-const hal::stm32::ClockTree& clock_tree() { return g_tree; }
-hal::stm32::Usart& console() { return g_console; }
-hal::cortex_m::SysTickClock& clock() { return g_clock; }
+const Identity& identity() {
+    return kIdentity;
+}
+const hal::stm32::ClockTree& clock_tree() {
+    return g_tree;
+}
+hal::stm32::Usart& console() {
+    return g_console;
+}
+hal::cortex_m::SysTickClock& clock() {
+    return g_clock;
+}
 
 void init() {
     using namespace hal::stm32f1;
     g_tree = configure_clock_tree(kBluePillHseHz, kBluePillPllMul);
     (void)g_clock.start(g_tree.sysclk_hz);
 
-    hal::mmio::reg32(RCC_APB2ENR) |= RCC_APB2ENR_IOPAEN | RCC_APB2ENR_AFIOEN |
-                                     RCC_APB2ENR_USART1EN;
+    hal::mmio::reg32(RCC_APB2ENR) |= RCC_APB2ENR_IOPAEN | RCC_APB2ENR_AFIOEN | RCC_APB2ENR_USART1EN;
     (void)hal::mmio::read(RCC_APB2ENR);
     gpio::configure(gpio::GPIOA, 9, gpio::Mode::AlternatePushPull);
     gpio::write(gpio::GPIOA, 10, true); // pull-up on RX

@@ -22,10 +22,18 @@ hal::stm32::ClockTree g_tree{hal::stm32::ClockSource::Hsi, hal::stm32::ClockFaul
 __attribute__((section(".isr_vector"), used)) const VectorTable<86> g_vectors =
     make_vector_table<86>();
 
-const Identity& identity() { return kIdentity; }
-const hal::stm32::ClockTree& clock_tree() { return g_tree; }
-hal::stm32::Usart& console() { return g_console; }
-hal::cortex_m::SysTickClock& clock() { return g_clock; }
+const Identity& identity() {
+    return kIdentity;
+}
+const hal::stm32::ClockTree& clock_tree() {
+    return g_tree;
+}
+hal::stm32::Usart& console() {
+    return g_console;
+}
+hal::cortex_m::SysTickClock& clock() {
+    return g_clock;
+}
 
 void init() {
     using namespace hal::stm32f4;
@@ -38,9 +46,9 @@ void init() {
     gpio::configure(gpio::GPIOA, 9,
                     {gpio::Mode::Alternate, gpio::OutputType::PushPull, gpio::Pull::None,
                      gpio::Speed::High, 7});
-    gpio::configure(gpio::GPIOA, 10,
-                    {gpio::Mode::Alternate, gpio::OutputType::PushPull, gpio::Pull::Up,
-                     gpio::Speed::High, 7});
+    gpio::configure(
+        gpio::GPIOA, 10,
+        {gpio::Mode::Alternate, gpio::OutputType::PushPull, gpio::Pull::Up, gpio::Speed::High, 7});
     (void)g_console.configure(g_tree.apb2_hz, kConsoleBaud);
 }
 

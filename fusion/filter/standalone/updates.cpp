@@ -35,5 +35,7 @@ extern "C" UpdateResult filter_update_robust_fixed(Robust<Q24>& f, const Vec3<Q2
 /// Compile-time settings: the coefficients are folded by the compiler, no float at run time.
 constexpr Robust<Q24>::Coefficients ROBUST_FIXED_DEFAULTS =
     Robust<Q24>::coefficients(fusion::filter::RobustSettings{});
-extern "C" void filter_init_robust_fixed(Robust<Q24>& f) { f = Robust<Q24>(ROBUST_FIXED_DEFAULTS); }
+extern "C" void filter_init_robust_fixed(Robust<Q24>& f) {
+    f = Robust<Q24>(ROBUST_FIXED_DEFAULTS);
+}
 #endif

@@ -17,11 +17,14 @@ using fusion::filter::Classic;
 using fusion::filter::Robust;
 using fusion::fixed::Q24;
 
-inline double to_d(float v) { return static_cast<double>(v); }
-inline double to_d(Q24 v) { return v.to_double(); }
+inline double to_d(float v) {
+    return static_cast<double>(v);
+}
+inline double to_d(Q24 v) {
+    return v.to_double();
+}
 
-template <class T>
-T from_d(double v) {
+template <class T> T from_d(double v) {
     if constexpr (std::is_same_v<T, float>) {
         return static_cast<float>(v);
     } else {
@@ -29,8 +32,7 @@ T from_d(double v) {
     }
 }
 
-template <class T>
-Vec3<T> vec(double x, double y, double z) {
+template <class T> Vec3<T> vec(double x, double y, double z) {
     return {from_d<T>(x), from_d<T>(y), from_d<T>(z)};
 }
 
@@ -38,17 +40,22 @@ struct Qd {
     double w, x, y, z;
 };
 
-template <class T>
-Qd to_qd(const Quaternion<T>& q) {
+template <class T> Qd to_qd(const Quaternion<T>& q) {
     return {to_d(q.w), to_d(q.x), to_d(q.y), to_d(q.z)};
 }
 
 inline Qd mul(const Qd& a, const Qd& b) {
-    return {a.w * b.w - a.x * b.x - a.y * b.y - a.z * b.z, a.w * b.x + a.x * b.w + a.y * b.z - a.z * b.y,
-            a.w * b.y - a.x * b.z + a.y * b.w + a.z * b.x, a.w * b.z + a.x * b.y - a.y * b.x + a.z * b.w};
+    return {a.w * b.w - a.x * b.x - a.y * b.y - a.z * b.z,
+            a.w * b.x + a.x * b.w + a.y * b.z - a.z * b.y,
+            a.w * b.y - a.x * b.z + a.y * b.w + a.z * b.x,
+            a.w * b.z + a.x * b.y - a.y * b.x + a.z * b.w};
 }
-inline Qd conj(const Qd& a) { return {a.w, -a.x, -a.y, -a.z}; }
-inline double norm(const Qd& a) { return std::sqrt(a.w * a.w + a.x * a.x + a.y * a.y + a.z * a.z); }
+inline Qd conj(const Qd& a) {
+    return {a.w, -a.x, -a.y, -a.z};
+}
+inline double norm(const Qd& a) {
+    return std::sqrt(a.w * a.w + a.x * a.x + a.y * a.y + a.z * a.z);
+}
 
 constexpr double DEG = 3.14159265358979323846 / 180.0;
 

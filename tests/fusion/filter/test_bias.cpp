@@ -1,8 +1,8 @@
 // Gyro bias estimation: a synthetic constant bias with noise, and the real static MPU-6050 log of
 // shared/data/mpu6050_real, whose bias is stated in its README: (4.53, 0.05, 1.12) deg/s.
+#include "drivers/mpu6050/convert.hpp"
 #include "filter_test_util.hpp"
 #include "host_sim/lib/sample_csv.hpp"
-#include "drivers/mpu6050/convert.hpp"
 
 namespace {
 using namespace filter_test;
@@ -19,7 +19,8 @@ TEST(FilterBias, RestDetectorLearnsASyntheticBiasWithinAHundredthDegreePerSecond
     Robust<float> f;
     const double dt = 0.01;
     for (int i = 0; i < 2000; ++i) { // 20 s
-        f.update(vec<float>(bias[0] + gyro_noise(rng), bias[1] + gyro_noise(rng), bias[2] + gyro_noise(rng)),
+        f.update(vec<float>(bias[0] + gyro_noise(rng), bias[1] + gyro_noise(rng),
+                            bias[2] + gyro_noise(rng)),
                  vec<float>(g.x + acc_noise(rng), g.y + acc_noise(rng), g.z + acc_noise(rng)),
                  static_cast<float>(dt));
     }
@@ -44,8 +45,8 @@ TEST(FilterBias, FixedPointLearnsTheSameBiasAsFloat) {
 }
 
 TEST(FilterBias, RealStaticMpu6050LogGivesTheStatedBias) {
-    const std::string path =
-        std::string(SHARED_DATA_DIR) + "/mpu6050_real/sunsided_unmoved-with-x-pointing-forward.csv.gz";
+    const std::string path = std::string(SHARED_DATA_DIR) +
+                             "/mpu6050_real/sunsided_unmoved-with-x-pointing-forward.csv.gz";
     const auto loaded = imu_sim::load_sample_csv(path);
     ASSERT_TRUE(loaded.file) << loaded.error;
     const auto& file = *loaded.file;
@@ -55,10 +56,14 @@ TEST(FilterBias, RealStaticMpu6050LogGivesTheStatedBias) {
     const float dt = static_cast<float>(1.0 / file.sample_rate_hz);
     for (const auto& r : file.rows) {
         // README "standard input for a filter": a = -(ax, ay, az), w = (-gx, -gy, +gz).
-        f.update({-mpu6050::gyro_rad_s(r.gx, gr), -mpu6050::gyro_rad_s(r.gy, gr), mpu6050::gyro_rad_s(r.gz, gr)},
-                 {-mpu6050::accel_g(r.ax, ar), -mpu6050::accel_g(r.ay, ar), -mpu6050::accel_g(r.az, ar)}, dt);
+        f.update(
+            {-mpu6050::gyro_rad_s(r.gx, gr), -mpu6050::gyro_rad_s(r.gy, gr),
+             mpu6050::gyro_rad_s(r.gz, gr)},
+            {-mpu6050::accel_g(r.ax, ar), -mpu6050::accel_g(r.ay, ar), -mpu6050::accel_g(r.az, ar)},
+            dt);
     }
-    const double bx = -to_d(f.bias().x) / DEG, by = -to_d(f.bias().y) / DEG, bz = to_d(f.bias().z) / DEG;
+    const double bx = -to_d(f.bias().x) / DEG, by = -to_d(f.bias().y) / DEG,
+                 bz = to_d(f.bias().z) / DEG;
     std::printf("bias estimate in logged axes: (%.3f, %.3f, %.3f) deg/s\n", bx, by, bz);
     EXPECT_NEAR(bx, 4.53, 0.05);
     EXPECT_NEAR(by, 0.05, 0.05);

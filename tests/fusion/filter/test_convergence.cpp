@@ -10,8 +10,7 @@ constexpr unsigned SEED = 20261213u;
 
 /// Seconds until the inclination error of filter f (started at identity, no start from the
 /// accelerometer) stays below 1 deg for a static sensor at orientation truth; -1 if not in t_max.
-template <class F>
-double time_to_1deg(F& f, const Qd& truth, double t_max) {
+template <class F> double time_to_1deg(F& f, const Qd& truth, double t_max) {
     using T = typename F::Scalar;
     const auto g = gravity_in_sensor(truth);
     double t = 0.0;
@@ -48,7 +47,8 @@ TEST(FilterConvergence, RobustStartupRampReachesOneDegreeWithinTwoSecondsFromAny
         ASSERT_GE(t, 0.0) << "trial " << i;
         worst = std::max(worst, t);
     }
-    std::printf("robust (ramp 2.0 -> 0.033 over 3 s): worst time to 1 deg over 40 starts: %.2f s\n", worst);
+    std::printf("robust (ramp 2.0 -> 0.033 over 3 s): worst time to 1 deg over 40 starts: %.2f s\n",
+                worst);
     EXPECT_LT(worst, 2.0);
 }
 
@@ -68,8 +68,7 @@ TEST(FilterConvergence, ClassicAtBetaPointOneSlewsAtItsPublishedRate) {
     EXPECT_LT(t, 10.0);
 }
 
-template <class F>
-class FilterStaticTilt : public ::testing::Test {};
+template <class F> class FilterStaticTilt : public ::testing::Test {};
 using Variants = ::testing::Types<Classic<float>, Robust<float>, Classic<Q24>, Robust<Q24>>;
 TYPED_TEST_SUITE(FilterStaticTilt, Variants);
 

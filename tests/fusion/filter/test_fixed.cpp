@@ -2,10 +2,10 @@
 // bound, and fixed against float on random and recorded input.
 #include <limits>
 
+#include "drivers/mpu6050/convert.hpp"
 #include "filter_test_util.hpp"
 #include "fusion/filter/arith.hpp"
 #include "host_sim/lib/sample_csv.hpp"
-#include "drivers/mpu6050/convert.hpp"
 
 namespace {
 using namespace filter_test;
@@ -52,7 +52,8 @@ TEST(FixedMul, ArmV6MPartialProductsEqualTheFullProduct) {
     for (int i = 0; i < 200000; ++i) {
         const auto ua = static_cast<std::uint32_t>(rng()), ub = static_cast<std::uint32_t>(rng());
         ASSERT_EQ(umul32x32_parts(ua, ub), static_cast<std::uint64_t>(ua) * ub);
-        const auto a = static_cast<std::int32_t>(ua >> 1) - (1 << 30), b = static_cast<std::int32_t>(ub >> 1) - (1 << 30);
+        const auto a = static_cast<std::int32_t>(ua >> 1) - (1 << 30),
+                   b = static_cast<std::int32_t>(ub >> 1) - (1 << 30);
         ASSERT_EQ(smul32x32_parts(a, b), static_cast<std::int64_t>(a) * b);
     }
 }
@@ -67,8 +68,8 @@ TEST(FixedInvSqrt, RelativeErrorBelowTwoTimesTenToTheMinusEightOverTheWholeRange
         const double v = std::ldexp(static_cast<double>(r.r), r.h - 62);
         worst = std::max(worst, std::fabs(v * std::sqrt(static_cast<double>(n)) - 1.0));
     };
-    for (std::uint64_t n : {std::uint64_t{1}, std::uint64_t{2}, std::uint64_t{3}, std::uint64_t{1} << 62,
-                            std::numeric_limits<std::uint64_t>::max()}) {
+    for (std::uint64_t n : {std::uint64_t{1}, std::uint64_t{2}, std::uint64_t{3},
+                            std::uint64_t{1} << 62, std::numeric_limits<std::uint64_t>::max()}) {
         check(n);
     }
     for (int k = 0; k < 200000; ++k) {
@@ -96,8 +97,7 @@ TEST(FixedNormalize, SmallVectorsKeepFullPrecision) {
     EXPECT_FALSE(A::normalize3(zx, zy, zz));
 }
 
-template <class FloatF, class FixedF>
-double max_fixed_float_angle_random(unsigned seed) {
+template <class FloatF, class FixedF> double max_fixed_float_angle_random(unsigned seed) {
     std::mt19937 rng(seed);
     std::normal_distribution<double> gyro(0.0, 2.0), acc(0.0, 0.3);
     FloatF ff;
@@ -120,14 +120,15 @@ TEST(FixedAgainstFloat, RandomInputStaysWithinATenthOfADegree) {
     // keeps their inclinations together, heading may drift apart, so compare full angle loosely.
     const double classic = max_fixed_float_angle_random<Classic<float>, Classic<Q24>>(seed);
     const double robust = max_fixed_float_angle_random<Robust<float>, Robust<Q24>>(seed);
-    std::printf("fixed vs float, random input: classic %.4f deg, robust %.4f deg\n", classic, robust);
+    std::printf("fixed vs float, random input: classic %.4f deg, robust %.4f deg\n", classic,
+                robust);
     EXPECT_LT(classic, 0.1);
     EXPECT_LT(robust, 0.1);
 }
 
 TEST(FixedAgainstFloat, RecordedFastCombinedTrialStaysWithinFiveHundredthsOfADegree) {
-    const auto loaded = imu_sim::load_sample_csv(std::string(SHARED_DATA_DIR) +
-                                                 "/broad/broad_21_undisturbed_fast_combined.csv.gz");
+    const auto loaded = imu_sim::load_sample_csv(
+        std::string(SHARED_DATA_DIR) + "/broad/broad_21_undisturbed_fast_combined.csv.gz");
     ASSERT_TRUE(loaded.file) << loaded.error;
     const auto& file = *loaded.file;
     const auto gr = mpu6050::gyro_range_from_dps(file.gyro_fs_dps).value();
@@ -137,9 +138,12 @@ TEST(FixedAgainstFloat, RecordedFastCombinedTrialStaysWithinFiveHundredthsOfADeg
     const double dt = 1.0 / file.sample_rate_hz;
     double worst = 0.0, worst_t = 0.0;
     for (const auto& r : file.rows) {
-        const double g[3] = {mpu6050::gyro_rad_s(r.gx, gr), mpu6050::gyro_rad_s(r.gy, gr), mpu6050::gyro_rad_s(r.gz, gr)};
-        const double a[3] = {mpu6050::accel_g(r.ax, ar), mpu6050::accel_g(r.ay, ar), mpu6050::accel_g(r.az, ar)};
-        ff.update(vec<float>(g[0], g[1], g[2]), vec<float>(a[0], a[1], a[2]), static_cast<float>(dt));
+        const double g[3] = {mpu6050::gyro_rad_s(r.gx, gr), mpu6050::gyro_rad_s(r.gy, gr),
+                             mpu6050::gyro_rad_s(r.gz, gr)};
+        const double a[3] = {mpu6050::accel_g(r.ax, ar), mpu6050::accel_g(r.ay, ar),
+                             mpu6050::accel_g(r.az, ar)};
+        ff.update(vec<float>(g[0], g[1], g[2]), vec<float>(a[0], a[1], a[2]),
+                  static_cast<float>(dt));
         fq.update(vec<Q24>(g[0], g[1], g[2]), vec<Q24>(a[0], a[1], a[2]), from_d<Q24>(dt));
         // During the 3 s start-up ramp (gain 2 rad/s) the normalised step chatters by
         // 2 gain dt = 0.8 deg in either sign, so float and fixed differ by up to that there.
@@ -149,7 +153,9 @@ TEST(FixedAgainstFloat, RecordedFastCombinedTrialStaysWithinFiveHundredthsOfADeg
             worst_t = r.t_s;
         }
     }
-    std::printf("fixed vs float on trial 21: max inclination difference after the ramp %.4f deg at t=%.3f s\n", worst, worst_t);
+    std::printf("fixed vs float on trial 21: max inclination difference after the ramp %.4f deg at "
+                "t=%.3f s\n",
+                worst, worst_t);
     EXPECT_LT(worst, 0.05);
 }
 

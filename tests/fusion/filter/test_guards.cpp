@@ -9,15 +9,14 @@ using namespace filter_test;
 using fusion::filter::SettingsError;
 using fusion::filter::UpdateResult;
 
-template <class F>
-class FilterGuards : public ::testing::Test {};
+template <class F> class FilterGuards : public ::testing::Test {};
 using Variants = ::testing::Types<Classic<float>, Robust<float>, Classic<Q24>, Robust<Q24>>;
 TYPED_TEST_SUITE(FilterGuards, Variants);
 
-template <class F>
-void expect_unit_finite(const F& f) {
+template <class F> void expect_unit_finite(const F& f) {
     const Qd q = to_qd(f.quaternion());
-    ASSERT_TRUE(std::isfinite(q.w) && std::isfinite(q.x) && std::isfinite(q.y) && std::isfinite(q.z));
+    ASSERT_TRUE(std::isfinite(q.w) && std::isfinite(q.x) && std::isfinite(q.y) &&
+                std::isfinite(q.z));
     EXPECT_NEAR(norm(q), 1.0, 1e-6);
 }
 
@@ -39,7 +38,8 @@ TYPED_TEST(FilterGuards, ZeroAccelerometerStillIntegratesTheGyro) {
     using T = typename TypeParam::Scalar;
     TypeParam f;
     for (int i = 0; i < 100; ++i) {
-        EXPECT_EQ(f.update(vec<T>(0, 0, 1.0), vec<T>(0, 0, 0), from_d<T>(0.01)), UpdateResult::gyro_only);
+        EXPECT_EQ(f.update(vec<T>(0, 0, 1.0), vec<T>(0, 0, 0), from_d<T>(0.01)),
+                  UpdateResult::gyro_only);
     }
     // 100 x 0.01 s at 1 rad/s about z: exactly 1 rad about z from identity.
     EXPECT_NEAR(angle_deg(to_qd(f.quaternion()), exp_rv(0, 0, 1.0)), 0.0, 0.01);
@@ -79,21 +79,22 @@ TYPED_TEST(FilterGuards, SaturatedInputsKeepAUnitQuaternion) {
     }
 }
 
-template <class F>
-class FloatGuards : public ::testing::Test {};
+template <class F> class FloatGuards : public ::testing::Test {};
 using FloatVariants = ::testing::Types<Classic<float>, Robust<float>>;
 TYPED_TEST_SUITE(FloatGuards, FloatVariants);
 
 TYPED_TEST(FloatGuards, RejectsNanAndInfinityInEveryInput) {
     TypeParam f;
-    const float bad[] = {std::numeric_limits<float>::quiet_NaN(), std::numeric_limits<float>::infinity(),
+    const float bad[] = {std::numeric_limits<float>::quiet_NaN(),
+                         std::numeric_limits<float>::infinity(),
                          -std::numeric_limits<float>::infinity()};
     std::uint32_t expected = 0;
     for (float b : bad) {
         for (int slot = 0; slot < 7; ++slot) {
             float v[7] = {0.1f, 0.2f, 0.3f, 0.0f, 0.0f, 1.0f, 0.01f};
             v[slot] = b;
-            EXPECT_EQ(f.update({v[0], v[1], v[2]}, {v[3], v[4], v[5]}, v[6]), UpdateResult::rejected)
+            EXPECT_EQ(f.update({v[0], v[1], v[2]}, {v[3], v[4], v[5]}, v[6]),
+                      UpdateResult::rejected)
                 << "slot " << slot;
             ++expected;
             expect_unit_finite(f);

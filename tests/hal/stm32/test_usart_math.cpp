@@ -20,8 +20,8 @@ TEST(UsartBaud, MatchesTheReferenceManualExamples) {
 TEST(UsartBaud, DefaultConsoleRateIsWithinOnePercentOnEveryClock) {
     // Every clock a board here can end up on, including the HSI fallbacks (8 and 16 MHz). The
     // worst is the Blue Pill's 8 MHz fallback: BRR 69 gives 115942 baud, +0.64 %.
-    for (std::uint32_t pclk : {8'000'000U, 16'000'000U, 24'000'000U, 72'000'000U, 84'000'000U,
-                               100'000'000U}) {
+    for (std::uint32_t pclk :
+         {8'000'000U, 16'000'000U, 24'000'000U, 72'000'000U, 84'000'000U, 100'000'000U}) {
         SCOPED_TRACE(testing::Message() << pclk << " Hz");
         ASSERT_TRUE(hal::stm32::usart_brr_valid(pclk, 115'200));
         EXPECT_LE(std::abs(hal::stm32::usart_baud_error_permille(pclk, 115'200)), 6);
@@ -31,8 +31,7 @@ TEST(UsartBaud, DefaultConsoleRateIsWithinOnePercentOnEveryClock) {
 TEST(UsartBaud, FastRatesStayInsideTheReceiverTolerance) {
     // RM0008 §27.3.5: with 16x oversampling the receiver tolerates about 3.75 % in total; keep
     // our side under 1 %. 460800 from the 16 MHz HSI is 0.7 % slow: usable, and the worst here.
-    for (std::uint32_t pclk : {16'000'000U, 24'000'000U, 72'000'000U, 84'000'000U,
-                               100'000'000U}) {
+    for (std::uint32_t pclk : {16'000'000U, 24'000'000U, 72'000'000U, 84'000'000U, 100'000'000U}) {
         for (std::uint32_t baud : {9'600U, 57'600U, 230'400U, 460'800U}) {
             SCOPED_TRACE(testing::Message() << pclk << " Hz, " << baud << " baud");
             ASSERT_TRUE(hal::stm32::usart_brr_valid(pclk, baud));
