@@ -5,8 +5,8 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 mapfile -t files < <(git ls-files '*.cpp' '*.hpp' '*.h')
 if ! clang-format --dry-run --Werror "${files[@]}" 2>/tmp/clang-format.log; then
-    grep -E "^[^ ].*(warning|error):" /tmp/clang-format.log | head -20 >&2
-    echo "format: $(grep -c 'warning:' /tmp/clang-format.log) places differ from .clang-format" >&2
+    grep -E '(warning|error):' /tmp/clang-format.log | head -20 >&2
+    echo "format: $(grep -cE '(warning|error):' /tmp/clang-format.log) places differ from .clang-format" >&2
     exit 1
 fi
 echo "format: ${#files[@]} files match .clang-format"
