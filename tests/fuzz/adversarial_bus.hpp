@@ -90,8 +90,8 @@ class AdversarialBus {
     static MaybeError error_for(std::uint8_t c) {
         switch (c & 7U) {
         case 6U: {
-            constexpr hal::I2cError kinds[4] = {hal::I2cError::AddressNack,
-                                                hal::I2cError::DataNack, hal::I2cError::Timeout,
+            constexpr hal::I2cError kinds[4] = {hal::I2cError::AddressNack, hal::I2cError::DataNack,
+                                                hal::I2cError::Timeout,
                                                 hal::I2cError::ArbitrationLost};
             return {true, kinds[(c >> 3U) & 3U]};
         }

@@ -43,7 +43,8 @@ DecodeRun decode_in_chunks(const std::uint8_t* data, std::size_t size, bool chun
 inline bool same_sample(const imu_sim::decode::DecodedSample& a,
                         const imu_sim::decode::DecodedSample& b) {
     // Bit-identical decode expected (and NaN-safe).
-    return std::memcmp(a.q.data(), b.q.data(), sizeof a.q) == 0 && a.sequence == b.sequence && a.time_us == b.time_us && a.flags == b.flags;
+    return std::memcmp(a.q.data(), b.q.data(), sizeof a.q) == 0 && a.sequence == b.sequence &&
+           a.time_us == b.time_us && a.flags == b.flags;
 }
 
 template <class Decoder> int check_decoder(const std::uint8_t* data, std::size_t size) {

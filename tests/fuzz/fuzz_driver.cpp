@@ -32,8 +32,7 @@ void check_monotone(const mpu6050::Health& before, const mpu6050::Health& after)
     FUZZ_CHECK(!before.fatal || after.fatal, "fatal cleared");
 }
 
-void check_sample(const Driver& driver, const fuzz::AdversarialBus& bus,
-                  const mpu6050::Sample& s) {
+void check_sample(const Driver& driver, const fuzz::AdversarialBus& bus, const mpu6050::Sample& s) {
     FUZZ_CHECK(bus.last_ok(), "sample delivered after a failed transfer");
     FUZZ_CHECK(bus.last_register() == mpu6050::addr(mpu6050::Reg::ACCEL_XOUT_H),
                "sample not from the ACCEL_XOUT_H burst");

@@ -24,8 +24,12 @@ namespace {
 using fusion::fixed::Q24;
 constexpr double kNormTolerance = 1e-6;
 
-double to_d(float v) { return static_cast<double>(v); }
-double to_d(Q24 v) { return v.to_double(); }
+double to_d(float v) {
+    return static_cast<double>(v);
+}
+double to_d(Q24 v) {
+    return v.to_double();
+}
 
 template <class T> void check_unit(const fusion::Quaternion<T>& q) {
     const double w = to_d(q.w), x = to_d(q.x), y = to_d(q.y), z = to_d(q.z);
