@@ -13,6 +13,7 @@
 #include "host_sim/lib/cli.hpp"
 #include "host_sim/lib/command.hpp"
 #include "host_sim/lib/eval.hpp"
+#include "host_sim/lib/truth.hpp"
 
 namespace {
 
@@ -57,14 +58,14 @@ void print_json(const std::vector<Cell>& cells, const std::vector<std::string>& 
         std::printf("%s\n  {\"trial\": \"%s\", \"estimate\": \"%s\", \"incl_rmse_deg\": %.6f, "
                     "\"incl_max_deg\": %.6f, \"incl_max_t_s\": %.6f, \"samples_used\": %zu, "
                     "\"heading_drift_deg\": %.6f, \"convergence_s\": %s}",
-                    i ? "," : "", c.trial.c_str(), c.column.c_str(), c.r.incl_rmse_deg,
+                    i != 0 ? "," : "", c.trial.c_str(), c.column.c_str(), c.r.incl_rmse_deg,
                     c.r.incl_max_deg, c.r.incl_max_t_s, c.r.samples_used, c.r.heading_drift_deg,
                     std::isnan(c.r.convergence_s) ? "null"
                                                   : std::to_string(c.r.convergence_s).c_str());
     }
     std::printf("],\n \"mean_incl_rmse_deg\": {");
     for (std::size_t i = 0; i < columns.size(); ++i) {
-        std::printf("%s\"%s\": %.6f", i ? ", " : "", columns[i].c_str(), means.at(columns[i]));
+        std::printf("%s\"%s\": %.6f", i != 0 ? ", " : "", columns[i].c_str(), means.at(columns[i]));
     }
     std::printf("}}\n");
 }
@@ -130,11 +131,22 @@ int run(const std::vector<std::string>& args) {
 
     std::vector<Cell> cells;
     for (const auto& t : truths) {
-        const auto loaded = imu_sim::load_sample_csv(t.string());
-        if (!loaded.file) {
-            std::fprintf(stderr, "imu-sim eval: %s\n", loaded.error.c_str());
+        // TRUTH: a sample CSV (scored rows: moving == 1) or an orientation CSV t_s,qw,qx,qy,qz
+        // (every row scored), e.g. from `imu-sim gen --truth`.
+        imu_sim::SampleFile truth;
+        std::string load_error;
+        if (!imu_sim::load_truth(t.string(), truth, load_error)) {
+            std::fprintf(stderr, "imu-sim eval: %s\n", load_error.c_str());
             return 1;
         }
+        if (by_filter && truth.gyro_fs_dps == 0) {
+            std::fprintf(stderr,
+                         "imu-sim eval: %s: --filter needs a sample CSV with sensor data, "
+                         "not an orientation CSV\n",
+                         t.string().c_str());
+            return 2;
+        }
+        const auto* loaded_file = &truth;
         for (const auto& col : columns) {
             std::vector<imu_sim::EstimateRow> est;
             std::string error;
@@ -147,7 +159,7 @@ int run(const std::vector<std::string>& args) {
                         return 2;
                     }
                 }
-                auto rep = imu_sim::replay_samples(*loaded.file, o);
+                auto rep = imu_sim::replay_samples(*loaded_file, o);
                 error = rep.error;
                 est = std::move(rep.rows);
             } else {
@@ -158,7 +170,7 @@ int run(const std::vector<std::string>& args) {
             }
             imu_sim::EvalResult r;
             if (error.empty()) {
-                r = imu_sim::evaluate(*loaded.file, est);
+                r = imu_sim::evaluate(*loaded_file, est);
                 error = r.error;
             }
             if (!error.empty()) {
