@@ -30,8 +30,7 @@ TEST(TraceFormatFuzzRegression, MetadataEndingInCarriageReturnsSurvivesARoundTri
 }
 
 TEST(TraceFormatFuzzRegression, CommentWithEmbeddedCarriageReturnsSurvivesARoundTrip) {
-    expect_round_trip_fixed_point(
-        "imu-trace 1\n0.000000 0x68 wr 75 68 ok # \r who \r am i \r\n");
+    expect_round_trip_fixed_point("imu-trace 1\n0.000000 0x68 wr 75 68 ok # \r who \r am i \r\n");
 }
 
 } // namespace

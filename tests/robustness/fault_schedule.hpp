@@ -22,11 +22,13 @@ enum class FaultKind : std::uint8_t {
 inline constexpr std::size_t kFaultKinds = 8;
 
 inline constexpr std::array<const char*, kFaultKinds> kFaultNames = {
-    "address NACK", "data NACK", "timeout", "arbitration lost",
+    "address NACK",   "data NACK", "timeout",       "arbitration lost",
     "NACK burst x12", "stuck bus", "data bit flip", "device reset"};
 
 /// Faults a driver must see (a failed transfer or a changed device); a flipped data bit in an
 /// accel/gyro byte is not (plain I2C has no CRC: docs/driver.md, "Limit").
-constexpr bool must_be_detected(FaultKind k) { return k != FaultKind::DataBitFlip; }
+constexpr bool must_be_detected(FaultKind k) {
+    return k != FaultKind::DataBitFlip;
+}
 
 } // namespace robustness

@@ -10,7 +10,7 @@ namespace robustness {
 double tilt_error_deg(const double (&est)[4], const double (&truth)[4]) {
     // Third row of R(q) (fusion/quaternion.hpp: Hamilton, scalar first): earth up in the sensor
     // frame, (2(xz - wy), 2(wx + yz), w^2 - x^2 - y^2 + z^2) for a unit q.
-    const auto up = [](const double (&q)[4], double (&u)[3]) {
+    const auto up = [](const double(&q)[4], double(&u)[3]) {
         const double n = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
         const double w = q[0] / n, x = q[1] / n, y = q[2] / n, z = q[3] / n;
         u[0] = 2.0 * (x * z - w * y);
@@ -47,7 +47,8 @@ std::uint64_t trouble(const app::AppCounters& c, const mpu6050::Health& h) {
 /// One run; `twin_in`: errors of the fault-free twin by index (relative criterion), `twin_out`:
 /// filled with this run's errors by index.
 template <class Bank>
-RunResult run(const RunOptions& o, const std::vector<float>* twin_in, std::vector<float>* twin_out) {
+RunResult run(const RunOptions& o, const std::vector<float>* twin_in,
+              std::vector<float>* twin_out) {
     RunResult out;
     constexpr double kWarmUpS = 20.0; // filter start-up and first convergence: no faults
     imu_sim::ScenarioOptions scenario;
@@ -69,7 +70,8 @@ RunResult run(const RunOptions& o, const std::vector<float>* twin_in, std::vecto
     times.reserve(rows.size());
     for (std::size_t i = 0; i < rows.size(); ++i) {
         const imu_sim::SampleRow& r = rows[i];
-        const auto temp = static_cast<std::int16_t>(kIndexTempBase + static_cast<std::int32_t>(i % kIndexSpan));
+        const auto temp =
+            static_cast<std::int16_t>(kIndexTempBase + static_cast<std::int32_t>(i % kIndexSpan));
         samples.push_back({r.ax, r.ay, r.az, temp, r.gx, r.gy, r.gz});
         times.push_back(i * period_gen_us);
     }
@@ -176,7 +178,8 @@ RunResult run(const RunOptions& o, const std::vector<float>* twin_in, std::vecto
             const bool in_window = active && applied;
             if (!in_window) {
                 if (d.t_us >= start + us(kWarmUpS)) {
-                    out.worst_tilt_deg_unfaulted = std::max(out.worst_tilt_deg_unfaulted, d.tilt_err_deg);
+                    out.worst_tilt_deg_unfaulted =
+                        std::max(out.worst_tilt_deg_unfaulted, d.tilt_err_deg);
                 }
                 continue;
             }
@@ -197,8 +200,8 @@ RunResult run(const RunOptions& o, const std::vector<float>* twin_in, std::vecto
         }
         observer.recent.clear();
         if (active && applied) {
-            current.detected = current.detected ||
-                               trouble(application.counters(), application.health()) != trouble_before;
+            current.detected = current.detected || trouble(application.counters(),
+                                                           application.health()) != trouble_before;
             if (have_candidate && clock.now_us() >= candidate + us(o.settle_s) &&
                 current.t_first_sample_us != 0) {
                 current.t_back_us = candidate;

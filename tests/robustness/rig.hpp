@@ -33,9 +33,9 @@ double tilt_error_deg(const double (&est)[4], const double (&truth)[4]);
 
 /// What the filter bank saw of each delivered sample (recorded by ObservedFilters).
 struct Delivery {
-    std::uint64_t index;  ///< served stream index (unwrapped from TEMP_OUT)
-    std::uint64_t t_us;   ///< simulated time of the update
-    double tilt_err_deg;  ///< estimate after the update vs the truth of that index
+    std::uint64_t index; ///< served stream index (unwrapped from TEMP_OUT)
+    std::uint64_t t_us;  ///< simulated time of the update
+    double tilt_err_deg; ///< estimate after the update vs the truth of that index
 };
 
 struct Observer {
@@ -79,7 +79,8 @@ template <class Bank> class ObservedFilters : public Bank {
         for (std::size_t k = 0; k < 4; ++k) {
             est[k] = static_cast<double>(s.quat_q30[k]) / 1073741824.0;
         }
-        const imu_sim::SampleRow& t = (*o.truth)[index < o.truth->size() ? index : o.truth->size() - 1];
+        const imu_sim::SampleRow& t =
+            (*o.truth)[index < o.truth->size() ? index : o.truth->size() - 1];
         const double truth[4] = {t.qw, t.qx, t.qy, t.qz};
         const double err = tilt_error_deg(est, truth);
         if (o.error_by_index != nullptr && index < o.error_by_index->size()) {
@@ -113,19 +114,19 @@ struct RunOptions {
     /// (same data, same loop) has at the same sample: the fault's own share of the error. For a
     /// realistic sensor, whose unfaulted error already varies by several degrees in motion.
     double twin_margin_deg = 0.0;
-    double settle_s = 1.0;               ///< the error must stay in tolerance this long
-    double recover_limit_s = 10.0;       ///< a fault not back by then is a failure
+    double settle_s = 1.0;         ///< the error must stay in tolerance this long
+    double recover_limit_s = 10.0; ///< a fault not back by then is a failure
     bool realistic_sensor = true;
-    std::string scenario = "smooth";     ///< host_sim/lib/motion.hpp scenario name
+    std::string scenario = "smooth"; ///< host_sim/lib/motion.hpp scenario name
     bool fixed_point = false;
 };
 
 struct RunResult {
     std::vector<FaultRecord> faults;
-    std::uint64_t served = 0;      ///< samples the model put in its output registers' stream
-    std::uint64_t delivered = 0;   ///< filter updates
-    std::uint64_t lost = 0;        ///< served samples never delivered (between deliveries)
-    std::uint64_t repeats = 0;     ///< samples delivered twice
+    std::uint64_t served = 0;    ///< samples the model put in its output registers' stream
+    std::uint64_t delivered = 0; ///< filter updates
+    std::uint64_t lost = 0;      ///< served samples never delivered (between deliveries)
+    std::uint64_t repeats = 0;   ///< samples delivered twice
     app::AppCounters counters{};
     mpu6050::Health health{};
     double worst_tilt_deg_unfaulted = 0.0; ///< largest error outside fault recovery windows

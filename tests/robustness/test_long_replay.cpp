@@ -52,28 +52,26 @@ double report(const robustness::RunResult& r, const std::string& title) {
         }
         worst = std::max(worst, back_max / 1e3);
         std::printf("%-18s %6zu %9zu %9zu %12.1f %12.1f %12.1f\n", kFaultNames[k], n, detected,
-                    recovered, first_max, recovered ? back_sum / static_cast<double>(recovered) : 0.0,
-                    back_max);
+                    recovered, first_max,
+                    recovered ? back_sum / static_cast<double>(recovered) : 0.0, back_max);
     }
-    std::printf("served %llu, delivered %llu (repeats %llu), lost %llu, app missed %u, read "
-                "errors %u, reinits %u, worst unfaulted tilt error %.2f deg\n",
-                static_cast<unsigned long long>(r.served),
-                static_cast<unsigned long long>(r.delivered),
-                static_cast<unsigned long long>(r.repeats), static_cast<unsigned long long>(r.lost),
-                r.counters.missed, r.counters.read_errors, r.health.reinits,
-                r.worst_tilt_deg_unfaulted);
+    std::printf(
+        "served %llu, delivered %llu (repeats %llu), lost %llu, app missed %u, read "
+        "errors %u, reinits %u, worst unfaulted tilt error %.2f deg\n",
+        static_cast<unsigned long long>(r.served), static_cast<unsigned long long>(r.delivered),
+        static_cast<unsigned long long>(r.repeats), static_cast<unsigned long long>(r.lost),
+        r.counters.missed, r.counters.read_errors, r.health.reinits, r.worst_tilt_deg_unfaulted);
     return worst;
 }
 
-void expect_every_fault_handled(const robustness::RunResult& r,
-                                const robustness::RunOptions& o) {
+void expect_every_fault_handled(const robustness::RunResult& r, const robustness::RunOptions& o) {
     ASSERT_TRUE(r.error.empty()) << r.error;
     std::size_t seen[kFaultKinds] = {};
     for (const auto& f : r.faults) {
         ++seen[static_cast<std::size_t>(f.kind)];
         const double t_s = static_cast<double>(f.t_inject_us) / 1e6;
-        EXPECT_TRUE(f.recovered) << kFaultNames[static_cast<std::size_t>(f.kind)] << " at "
-                                 << t_s << " s not back within " << o.recover_limit_s << " s";
+        EXPECT_TRUE(f.recovered) << kFaultNames[static_cast<std::size_t>(f.kind)] << " at " << t_s
+                                 << " s not back within " << o.recover_limit_s << " s";
         if (robustness::must_be_detected(f.kind)) {
             EXPECT_TRUE(f.detected) << kFaultNames[static_cast<std::size_t>(f.kind)] << " at "
                                     << t_s << " s went unnoticed";
@@ -91,14 +89,13 @@ void expect_every_fault_handled(const robustness::RunResult& r,
 
 void run_and_check(robustness::RunOptions o, double default_minutes, const std::string& title) {
     o.duration_s = 60.0 * minutes_or(default_minutes);
-    std::printf("seed %llu, %.0f s simulated, %s\n", static_cast<unsigned long long>(o.seed),
-                o.duration_s,
-                o.twin_margin_deg > 0.0
-                    ? ("back = within " + std::to_string(o.twin_margin_deg) +
-                       " deg of the fault-free twin's error")
-                          .c_str()
-                    : ("back = within " + std::to_string(o.tolerance_deg) + " deg of the truth")
-                          .c_str());
+    std::printf(
+        "seed %llu, %.0f s simulated, %s\n", static_cast<unsigned long long>(o.seed), o.duration_s,
+        o.twin_margin_deg > 0.0
+            ? ("back = within " + std::to_string(o.twin_margin_deg) +
+               " deg of the fault-free twin's error")
+                  .c_str()
+            : ("back = within " + std::to_string(o.tolerance_deg) + " deg of the truth").c_str());
     const robustness::RunResult r = robustness::run_with_faults(o);
     const double worst = report(r, title);
     expect_every_fault_handled(r, o);
