@@ -24,7 +24,10 @@ std::string describe_call(TraceOp op, std::uint8_t address, const std::uint8_t* 
 } // namespace
 
 ReplayBus::ReplayBus(std::vector<TraceRecord> records, std::string name)
-    : records_{std::move(records)}, name_{std::move(name)} {}
+    : owned_{std::move(records)}, records_{&owned_}, name_{std::move(name)} {}
+
+ReplayBus::ReplayBus(Borrow, const std::vector<TraceRecord>& records, std::string name)
+    : records_{&records}, name_{std::move(name)} {}
 
 I2cStatus ReplayBus::write(std::uint8_t address, const std::uint8_t* tx, std::size_t n) {
     return replay(TraceOp::Write, address, tx, n, nullptr, 0);
@@ -47,14 +50,17 @@ I2cStatus ReplayBus::replay(TraceOp op, std::uint8_t address, const std::uint8_t
     if (mismatch_) {
         return Err{I2cError::BusBusy};
     }
-    const std::string actual = describe_call(op, address, tx, ntx, nrx);
-    if (next_ >= records_.size()) {
-        const long last = records_.empty() ? 0 : records_.back().line;
+    // The call is described only for a message: formatting it on every call would cost more
+    // than the rest of the replay.
+    const std::vector<TraceRecord>& records = *records_;
+    if (next_ >= records.size()) {
+        const std::string actual = describe_call(op, address, tx, ntx, nrx);
+        const long last = records.empty() ? 0 : records.back().line;
         mismatch_ = name_ + ":" + std::to_string(last) +
                     ": expected no more transactions after the last record, got `" + actual + "`";
         return Err{I2cError::BusBusy};
     }
-    const TraceRecord& expected = records_[next_];
+    const TraceRecord& expected = records[next_];
     bool same = expected.op == op && expected.status.kind != TraceStatus::Kind::Malformed &&
                 (op == TraceOp::Recover || expected.address == address) &&
                 expected.tx.size() == ntx &&
@@ -66,16 +72,16 @@ I2cStatus ReplayBus::replay(TraceOp op, std::uint8_t address, const std::uint8_t
         same = expected.rx.size() == nrx;
     }
     if (!same) {
-        std::string wanted = format_record(expected, false);
+        const std::string wanted = format_record(expected, false);
         mismatch_ = name_ + ":" + std::to_string(expected.line) + ": expected `" + wanted +
-                    "`, got `" + actual + "`";
+                    "`, got `" + describe_call(op, address, tx, ntx, nrx) + "`";
         return Err{I2cError::BusBusy};
     }
     if (clock_ != nullptr) {
         if (next_ == 0) {
             first_now_us_ = clock_->now_us();
         }
-        const std::uint64_t due = expected.t_us - records_.front().t_us;
+        const std::uint64_t due = expected.t_us - records.front().t_us;
         const std::uint64_t at = clock_->now_us() - first_now_us_;
         if (at + tolerance_us_ < due) {
             mismatch_ = name_ + ":" + std::to_string(expected.line) + ": expected `" +

@@ -18,8 +18,13 @@ namespace hal::host {
 
 class ReplayBus {
   public:
+    ReplayBus(const ReplayBus&) = delete; // records_ may point into owned_
+    ReplayBus& operator=(const ReplayBus&) = delete;
     /// `name` prefixes messages (usually the trace file path).
     explicit ReplayBus(std::vector<TraceRecord> records, std::string name = "trace");
+    /// Replays `records` without copying them; they must outlive the bus.
+    struct Borrow {};
+    ReplayBus(Borrow, const std::vector<TraceRecord>& records, std::string name = "trace");
 
     I2cStatus write(std::uint8_t address, const std::uint8_t* tx, std::size_t n);
     I2cStatus write_read(std::uint8_t address, const std::uint8_t* tx, std::size_t ntx,
@@ -37,7 +42,7 @@ class ReplayBus {
     [[nodiscard]] const std::optional<std::string>& mismatch() const { return mismatch_; }
     /// Records consumed so far.
     [[nodiscard]] std::size_t position() const { return next_; }
-    [[nodiscard]] std::size_t remaining() const { return records_.size() - next_; }
+    [[nodiscard]] std::size_t remaining() const { return records_->size() - next_; }
     /// True when every record was replayed and nothing mismatched.
     [[nodiscard]] bool finished_cleanly() const { return !mismatch_ && remaining() == 0; }
 
@@ -48,7 +53,8 @@ class ReplayBus {
     I2cStatus replay(TraceOp op, std::uint8_t address, const std::uint8_t* tx, std::size_t ntx,
                      std::uint8_t* rx, std::size_t nrx);
 
-    std::vector<TraceRecord> records_;
+    std::vector<TraceRecord> owned_;
+    const std::vector<TraceRecord>* records_; ///< &owned_, or the borrowed records
     std::string name_;
     std::size_t next_ = 0;
     std::optional<std::string> mismatch_;

@@ -25,7 +25,7 @@ class TimedReplayBus {
   public:
     TimedReplayBus(const std::vector<hal::host::TraceRecord>& records, const std::string& name,
                    RecordClock& clock)
-        : records_{records}, bus_{records, name}, clock_{clock} {}
+        : records_{records}, bus_{hal::host::ReplayBus::Borrow{}, records, name}, clock_{clock} {}
 
     hal::I2cStatus write(std::uint8_t address, const std::uint8_t* tx, std::size_t n) {
         return timed(bus_.write(address, tx, n));

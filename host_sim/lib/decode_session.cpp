@@ -5,6 +5,7 @@
 #include <optional>
 #include <utility>
 
+#include "firmware/protocol/binary_frame.hpp"
 #include "host_sim/lib/frame_decoder.hpp"
 #include "host_sim/lib/serial_port.hpp"
 #include "host_sim/lib/text_decoder.hpp"
@@ -159,6 +160,9 @@ DecodeRun run_decode(const DecodeOptions& options) {
 
 DecodeRun decode_bytes(const std::string& bytes, StreamMode mode) {
     DecodeRun run;
+    if (mode == StreamMode::binary) {
+        run.rows.reserve(bytes.size() / protocol::kSampleFrameSize); // a row per sample frame
+    }
     Session session(mode, run, {});
     session.feed(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size());
     session.finish();

@@ -2,10 +2,12 @@
 
 #include <zlib.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <memory>
+#include <string_view>
 #include <vector>
 
 namespace imu_sim {
@@ -17,8 +19,9 @@ using hal::host::TraceStatus;
 
 namespace {
 
-std::string shown(const std::string& token) {
-    std::string t = token.size() > 40 ? token.substr(0, 40) + "..." : token;
+std::string shown(std::string_view token) {
+    std::string t =
+        token.size() > 40 ? std::string(token.substr(0, 40)) + "..." : std::string(token);
     for (char& c : t) {
         const auto u = static_cast<unsigned char>(c);
         if (u < 0x20 || u >= 0x7F) {
@@ -28,8 +31,11 @@ std::string shown(const std::string& token) {
     return "'" + t + "'";
 }
 
-std::vector<std::string> split_fields(const std::string& s) {
-    std::vector<std::string> out;
+/// The blank-separated fields of `s`: the first kMaxFields in `out`, the count returned (which may
+/// exceed kMaxFields; the extra fields are not stored).
+constexpr std::size_t kMaxFields = 6;
+std::size_t split_fields(std::string_view s, std::string_view (&out)[kMaxFields]) {
+    std::size_t count = 0;
     std::size_t i = 0;
     while (i < s.size()) {
         while (i < s.size() && (s[i] == ' ' || s[i] == '\t')) {
@@ -42,13 +48,16 @@ std::vector<std::string> split_fields(const std::string& s) {
         while (j < s.size() && s[j] != ' ' && s[j] != '\t') {
             ++j;
         }
-        out.push_back(s.substr(i, j - i));
+        if (count < kMaxFields) {
+            out[count] = s.substr(i, j - i);
+        }
+        ++count;
         i = j;
     }
-    return out;
+    return count;
 }
 
-std::string trim(const std::string& s) {
+std::string_view trim(std::string_view s) {
     std::size_t b = 0;
     std::size_t e = s.size();
     while (b < e && (s[b] == ' ' || s[b] == '\t')) {
@@ -75,20 +84,24 @@ int hex_value(char c) {
 
 class LineParser {
   public:
-    LineParser(const std::string& name, long line)
-        : prefix_{name + ":" + std::to_string(line) + ": "} {}
+    /// `name` must outlive the parser; the message prefix is built only for an error.
+    LineParser(const std::string& name, long line) : name_{name}, line_{line} {}
 
     std::string error(const std::string& what, const std::string& found) const {
-        return prefix_ + "expected " + what + ", found " + found;
+        return name_ + ":" + std::to_string(line_) + ": expected " + what + ", found " + found;
     }
 
-    bool time(const std::string& t, std::uint64_t& out_us, std::string& err) const {
+    bool time(std::string_view t, std::uint64_t& out_us, std::string& err) const {
         const std::size_t dot = t.find('.');
-        const std::string whole = t.substr(0, dot);
-        const std::string frac = dot == std::string::npos ? "" : t.substr(dot + 1);
+        const std::string_view whole = t.substr(0, dot);
+        const std::string_view frac =
+            dot == std::string_view::npos ? std::string_view{} : t.substr(dot + 1);
         bool ok = !whole.empty() && whole.size() <= 10 && frac.size() <= 6 &&
-                  (dot == std::string::npos || !frac.empty());
-        for (const char c : whole + frac) {
+                  (dot == std::string_view::npos || !frac.empty());
+        for (const char c : whole) {
+            ok = ok && c >= '0' && c <= '9';
+        }
+        for (const char c : frac) {
             ok = ok && c >= '0' && c <= '9';
         }
         if (!ok) {
@@ -99,17 +112,15 @@ class LineParser {
         for (const char c : whole) {
             us = us * 10 + static_cast<std::uint64_t>(c - '0');
         }
-        std::string f = frac;
-        f.resize(6, '0');
         std::uint64_t fu = 0;
-        for (const char c : f) {
-            fu = fu * 10 + static_cast<std::uint64_t>(c - '0');
+        for (std::size_t i = 0; i < 6; ++i) { // the fraction padded with zeros to microseconds
+            fu = fu * 10 + (i < frac.size() ? static_cast<std::uint64_t>(frac[i] - '0') : 0U);
         }
         out_us = us * 1'000'000u + fu;
         return true;
     }
 
-    bool address(const std::string& a, bool recover, std::uint8_t& out, std::string& err) const {
+    bool address(std::string_view a, bool recover, std::uint8_t& out, std::string& err) const {
         if (recover) {
             if (a != "-") {
                 err = error("'-' as the address of a recover line", shown(a));
@@ -135,7 +146,7 @@ class LineParser {
         return true;
     }
 
-    bool bytes(const std::string& field, const char* which, std::vector<std::uint8_t>& out,
+    bool bytes(std::string_view field, const char* which, std::vector<std::uint8_t>& out,
                std::string& err) const {
         out.clear();
         if (field == "-") {
@@ -152,7 +163,7 @@ class LineParser {
                         std::to_string(field.size() / 2) + " bytes");
             return false;
         }
-        out.reserve(field.size() / 2);
+        out.resize(field.size() / 2);
         for (std::size_t i = 0; i < field.size(); i += 2) {
             const int hi = hex_value(field[i]);
             const int lo = hex_value(field[i + 1]);
@@ -162,12 +173,12 @@ class LineParser {
                                 std::to_string(i + (hi < 0 ? 1 : 2)) + ")");
                 return false;
             }
-            out.push_back(static_cast<std::uint8_t>(hi * 16 + lo));
+            out[i / 2] = static_cast<std::uint8_t>(hi * 16 + lo);
         }
         return true;
     }
 
-    bool op(const std::string& o, TraceOp& out, std::string& err) const {
+    bool op(std::string_view o, TraceOp& out, std::string& err) const {
         if (o == "w") {
             out = TraceOp::Write;
         } else if (o == "wr") {
@@ -183,7 +194,7 @@ class LineParser {
         return true;
     }
 
-    bool status(const std::string& s, TraceStatus& out, std::string& err) const {
+    bool status(std::string_view s, TraceStatus& out, std::string& err) const {
         if (s == "ok") {
             out = TraceStatus::ok();
             return true;
@@ -243,7 +254,8 @@ class LineParser {
     }
 
   private:
-    std::string prefix_;
+    const std::string& name_;
+    long line_;
 };
 
 } // namespace
@@ -257,6 +269,9 @@ TraceParseResult parse_trace(const std::string& text, const std::string& name) {
     const auto fail = [](std::string message) {
         return TraceParseResult{std::nullopt, std::move(message)};
     };
+    // One record a line at most: one allocation instead of the vector's doublings.
+    trace.records.reserve(static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')) +
+                          1U);
     while (pos < text.size()) {
         ++line_no;
         const std::size_t nl = text.find('\n', pos);
@@ -266,16 +281,17 @@ TraceParseResult parse_trace(const std::string& text, const std::string& name) {
                         std::to_string(TRACE_MAX_LINE) + " characters, found " +
                         std::to_string(end - pos));
         }
-        const std::string raw = text.substr(pos, end - pos);
+        const std::string_view raw = std::string_view{text}.substr(pos, end - pos);
         pos = nl == std::string::npos ? text.size() : nl + 1;
         LineParser lp{name, line_no};
-        if (raw.find('\0') != std::string::npos) {
+        if (raw.find('\0') != std::string_view::npos) {
             return fail(lp.error("text", "a NUL byte"));
         }
-        const std::string line = trim(raw);
+        const std::string_view line = trim(raw);
+        std::string_view f[kMaxFields];
         if (!header_seen) {
-            const auto f = split_fields(line);
-            if (f.size() != 2 || f[0] != "imu-trace") {
+            const std::size_t n = split_fields(line, f);
+            if (n != 2 || f[0] != "imu-trace") {
                 return fail(lp.error("the header line 'imu-trace 1'", shown(line)));
             }
             if (f[1] != std::to_string(TRACE_VERSION)) {
@@ -289,7 +305,8 @@ TraceParseResult parse_trace(const std::string& text, const std::string& name) {
         }
         if (line[0] == '@') {
             const std::size_t colon = line.find(':');
-            const std::string key = colon == std::string::npos ? "" : line.substr(1, colon - 1);
+            const std::string_view key =
+                colon == std::string_view::npos ? std::string_view{} : line.substr(1, colon - 1);
             bool key_ok = !key.empty();
             for (const char c : key) {
                 key_ok = key_ok && ((c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_');
@@ -300,19 +317,20 @@ TraceParseResult parse_trace(const std::string& text, const std::string& name) {
             if (!trace.records.empty()) {
                 return fail(lp.error("metadata before the first transaction", shown(line)));
             }
-            trace.metadata.emplace_back(key, trim(line.substr(colon + 1)));
+            trace.metadata.emplace_back(std::string(key),
+                                        std::string(trim(line.substr(colon + 1))));
             continue;
         }
-        std::string body = line;
-        std::string comment;
-        if (const std::size_t hash = line.find('#'); hash != std::string::npos) {
+        std::string_view body = line;
+        std::string_view comment;
+        if (const std::size_t hash = line.find('#'); hash != std::string_view::npos) {
             body = line.substr(0, hash);
             comment = trim(line.substr(hash + 1));
         }
-        const auto f = split_fields(body);
-        if (f.size() != 6) {
+        const std::size_t n = split_fields(body, f);
+        if (n != 6) {
             return fail(lp.error("6 fields 'TIME ADDR OP TX RX STATUS'",
-                                 std::to_string(f.size()) + " field" + (f.size() == 1 ? "" : "s")));
+                                 std::to_string(n) + " field" + (n == 1 ? "" : "s")));
         }
         TraceRecord r;
         r.line = line_no;
@@ -369,14 +387,14 @@ std::string format_trace(const Trace& trace) {
             c = (c == '\n' || c == '\r') ? ' ' : c;
         }
         // Trimmed as the parser trims it, so that parse(format(t)) gives t's text back.
-        out += "@" + key + ": " + trim(v) + "\n";
+        out += "@" + key + ": " + std::string(trim(v)) + "\n";
     }
     for (const TraceRecord& r : trace.records) {
         TraceRecord clean = r;
         for (char& c : clean.comment) {
             c = (c == '\n' || c == '\r') ? ' ' : c;
         }
-        clean.comment = trim(clean.comment);
+        clean.comment = std::string(trim(clean.comment));
         out += hal::host::format_record(clean) + "\n";
     }
     return out;
