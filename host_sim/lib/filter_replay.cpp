@@ -2,6 +2,8 @@
 
 #include <zlib.h>
 
+#include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -55,11 +57,34 @@ bool write_estimate_csv(const std::string& path, const std::vector<EstimateRow>&
         error = path + ": cannot open for writing";
         return false;
     }
-    std::fprintf(f, "t_s,qw,qx,qy,qz\n");
+    // std::to_chars with a precision gives exactly printf's "%.6f" / "%.17g" text (C++17
+    // [charconv.to.chars]) without printf's per-call format parsing.
+    std::string text = "t_s,qw,qx,qy,qz\n";
+    text.reserve(text.size() + rows.size() * 96U);
+    char line[160];
     for (const EstimateRow& r : rows) {
-        std::fprintf(f, "%.6f,%.17g,%.17g,%.17g,%.17g\n", r.t_s, r.qw, r.qx, r.qy, r.qz);
+        char* p = line;
+        char* const end = line + sizeof line - 1; // room for the '\n'
+        auto put = std::to_chars(p, end, r.t_s, std::chars_format::fixed, 6);
+        for (const double v : {r.qw, r.qx, r.qy, r.qz}) {
+            if (put.ec != std::errc{} || put.ptr == end) {
+                break;
+            }
+            *put.ptr = ',';
+            put = std::to_chars(put.ptr + 1, end, v, std::chars_format::general, 17);
+        }
+        if (put.ec != std::errc{}) { // a huge time: printf's text, whatever its length
+            char big[512];
+            const int n = std::snprintf(big, sizeof big, "%.6f,%.17g,%.17g,%.17g,%.17g\n", r.t_s,
+                                        r.qw, r.qx, r.qy, r.qz);
+            text.append(big, n > 0 ? std::min(static_cast<std::size_t>(n), sizeof big - 1) : 0U);
+            continue;
+        }
+        *put.ptr = '\n';
+        text.append(line, static_cast<std::size_t>(put.ptr + 1 - line));
     }
-    if (std::fclose(f) != 0) {
+    const bool written = std::fwrite(text.data(), 1, text.size(), f) == text.size();
+    if (std::fclose(f) != 0 || !written) {
         error = path + ": write failed";
         return false;
     }
