@@ -1,5 +1,7 @@
 #include "host_sim/lib/frame_decoder.hpp"
 
+#include <algorithm>
+#include <cstring>
 #include <string>
 #include <utility>
 
@@ -19,21 +21,39 @@ BinaryFrameDecoder::BinaryFrameDecoder(DecodeSinks sinks) : sinks_{std::move(sin
 }
 
 void BinaryFrameDecoder::feed(const std::uint8_t* data, std::size_t n) {
-    for (std::size_t i = 0; i < n; ++i, ++offset_) {
-        const std::uint8_t b = data[i];
-        if (b == 0x00U) {
-            segment_done(!synced_);
-            synced_ = true;
-            segment_start_ = offset_ + 1U;
-            continue;
+    // Whole runs between delimiters at a time (memchr), as if byte by byte.
+    std::size_t i = 0;
+    while (i < n) {
+        const void* zero = std::memchr(data + i, 0x00, n - i);
+        const std::size_t stop =
+            zero == nullptr
+                ? n
+                : static_cast<std::size_t>(static_cast<const std::uint8_t*>(zero) - data);
+        append(data + i, stop - i);
+        offset_ += stop - i;
+        if (zero == nullptr) {
+            return;
         }
+        segment_done(!synced_);
+        synced_ = true;
+        segment_start_ = offset_ + 1U;
+        ++offset_;
+        i = stop + 1U;
+    }
+}
+
+void BinaryFrameDecoder::append(const std::uint8_t* data, std::size_t n) {
+    while (n > 0U) {
         if (segment_.size() == kMaxSegment) {
             // Too long for any frame: keep only the tail a sample frame could still end in.
             segment_.erase(segment_.begin(),
                            segment_.end() - static_cast<std::ptrdiff_t>(kSampleEncoded - 1U));
         }
-        segment_.push_back(b);
-        ++segment_bytes_;
+        const std::size_t take = std::min(n, kMaxSegment - segment_.size());
+        segment_.insert(segment_.end(), data, data + take);
+        segment_bytes_ += take;
+        data += take;
+        n -= take;
     }
 }
 

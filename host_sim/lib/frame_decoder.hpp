@@ -27,6 +27,8 @@ class BinaryFrameDecoder {
   private:
     /// Handles one segment (bytes between delimiters). `lenient`: failures count as garbage only.
     void segment_done(bool lenient);
+    /// Adds non-delimiter bytes to the segment, keeping at most kMaxSegment of them.
+    void append(const std::uint8_t* data, std::size_t n);
     /// Decodes one COBS-encoded frame; on failure returns the reason and sets `crc_error`.
     const char* try_frame(const std::uint8_t* encoded, std::size_t n, bool& crc_error);
 

@@ -69,17 +69,22 @@ std::string_view trim(std::string_view s) {
     return s.substr(b, e - b);
 }
 
+/// Value of each byte as a hex digit, -1 for a non-digit (a table: the parser's hot loop).
+struct HexTable {
+    signed char value[256];
+    constexpr HexTable() : value{} {
+        for (int c = 0; c < 256; ++c) {
+            value[c] = static_cast<signed char>(c >= '0' && c <= '9'   ? c - '0'
+                                                : c >= 'a' && c <= 'f' ? c - 'a' + 10
+                                                : c >= 'A' && c <= 'F' ? c - 'A' + 10
+                                                                       : -1);
+        }
+    }
+};
+constexpr HexTable kHex{};
+
 int hex_value(char c) {
-    if (c >= '0' && c <= '9') {
-        return c - '0';
-    }
-    if (c >= 'a' && c <= 'f') {
-        return c - 'a' + 10;
-    }
-    if (c >= 'A' && c <= 'F') {
-        return c - 'A' + 10;
-    }
-    return -1;
+    return kHex.value[static_cast<unsigned char>(c)];
 }
 
 class LineParser {
