@@ -5,5 +5,8 @@
 add_executable(robustness_tests rig.cpp test_long_replay.cpp)
 target_link_libraries(robustness_tests PRIVATE imu_sim_lib GTest::gtest GTest::gtest_main
                                                project_warnings)
+if(SANITIZE)
+    target_compile_definitions(robustness_tests PRIVATE ROBUSTNESS_SANITIZED)
+endif()
 gtest_discover_tests(robustness_tests DISCOVERY_TIMEOUT 120
                      PROPERTIES LABELS "robustness" TIMEOUT 900)

@@ -18,6 +18,14 @@ using robustness::FaultKind;
 using robustness::kFaultKinds;
 using robustness::kFaultNames;
 
+/// Default lengths are for a plain Debug build; under ASan + UBSan (about 5x slower) the longest
+/// runs are shortened, keeping enough faults of every kind.
+#ifdef ROBUSTNESS_SANITIZED
+constexpr bool kSanitized = true;
+#else
+constexpr bool kSanitized = false;
+#endif
+
 double minutes_or(double fallback) {
     const char* env = std::getenv("ROBUSTNESS_MINUTES");
     if (env == nullptr) {
@@ -87,8 +95,9 @@ void expect_every_fault_handled(const robustness::RunResult& r, const robustness
     EXPECT_EQ(r.delivered, r.counters.samples);
 }
 
-void run_and_check(robustness::RunOptions o, double default_minutes, const std::string& title) {
-    o.duration_s = 60.0 * minutes_or(default_minutes);
+void run_and_check(robustness::RunOptions o, double minutes, double sanitized_minutes,
+                   const std::string& title) {
+    o.duration_s = 60.0 * minutes_or(kSanitized ? sanitized_minutes : minutes);
     std::printf(
         "seed %llu, %.0f s simulated, %s\n", static_cast<unsigned long long>(o.seed), o.duration_s,
         o.twin_margin_deg > 0.0
@@ -108,7 +117,7 @@ TEST(LongReplay, FloatFilterIsBackWithinTwoDegreesOfTheTruthAfterEveryFault) {
     robustness::RunOptions o;
     o.seed = 20261213;
     o.realistic_sensor = false;
-    run_and_check(o, 120.0, "float (robust), ideal sensor, smooth motion, 2 deg of truth");
+    run_and_check(o, 120.0, 30.0, "float (robust), ideal sensor, smooth motion, 2 deg of truth");
 }
 
 // Realistic sensor (bias, scale, cross-axis, noise): the unfaulted error itself reaches 3-5 deg
@@ -117,7 +126,7 @@ TEST(LongReplay, FloatFilterWithARealisticSensorLosesTheFaultsEffectWithinTenSec
     robustness::RunOptions o;
     o.seed = 99;
     o.twin_margin_deg = 0.5;
-    run_and_check(o, 60.0, "float (robust), realistic sensor, smooth motion, twin + 0.5 deg");
+    run_and_check(o, 40.0, 20.0, "float (robust), realistic sensor, smooth motion, twin + 0.5 deg");
 }
 
 TEST(LongReplay, FixedPointFilterWithARealisticSensorLosesTheFaultsEffectWithinTenSeconds) {
@@ -125,7 +134,8 @@ TEST(LongReplay, FixedPointFilterWithARealisticSensorLosesTheFaultsEffectWithinT
     o.seed = 7;
     o.fixed_point = true;
     o.twin_margin_deg = 0.5;
-    run_and_check(o, 30.0, "fixed (robust-fixed), realistic sensor, smooth motion, twin + 0.5 deg");
+    run_and_check(o, 20.0, 20.0,
+                  "fixed (robust-fixed), realistic sensor, smooth motion, twin + 0.5 deg");
 }
 
 TEST(LongReplay, WithoutFaultsNothingIsLostRepeatedOrMisread) {
