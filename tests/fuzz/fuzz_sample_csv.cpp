@@ -18,10 +18,19 @@
 
 namespace {
 
-const std::string& temp_path() {
-    static const std::string path =
+/// The per-process input file, removed again at exit.
+struct TempFile {
+    std::string path =
         "/tmp/fuzz_sample_csv_" + std::to_string(static_cast<long>(getpid())) + ".csv";
-    return path;
+    TempFile() = default;
+    TempFile(const TempFile&) = delete;
+    TempFile& operator=(const TempFile&) = delete;
+    ~TempFile() { std::remove(path.c_str()); }
+};
+
+const std::string& temp_path() {
+    static const TempFile file;
+    return file.path;
 }
 
 } // namespace
