@@ -3,7 +3,9 @@
 // Command line (QEMU `-semihosting-config enable=on,target=native,arg=TRACE[,arg=FILTER]`):
 // the trace path and optionally the filter name. Output: the binary protocol on USART1, one
 // frame per sample. Exit 0 when the whole trace was replayed, 2 on bad arguments or trace, 3 on a
-// transaction that does not match the trace.
+// transaction that does not match the trace. At the end of a clean replay it reports the stack
+// high-water mark on the semihosting console (not on the UART, whose bytes the bit-identity test
+// compares): `replay: stack used N bytes` (measured by painting; see paint_stack()).
 #include <cstdint>
 #include <new> // placement new only: constructs the application in static storage
 
@@ -36,6 +38,58 @@ void say(const char* text) {
                                                            n > 96 ? 96 : n, bytes));
 }
 
+// Stack high-water mark by painting: the free RAM from the end of .bss up to just below the
+// current stack pointer is filled with a pattern at start; at the end the first word from the
+// bottom that no longer holds it marks the deepest the stack went (linker symbols of
+// firmware/boards/common/sections.ld; the stack grows down from _estack).
+constexpr std::uint32_t kStackPaint = 0xA5A5A5A5U;
+constexpr std::uintptr_t kPaintMargin = 64; // bytes below SP left alone (this frame's callees)
+
+extern "C" {
+extern std::uint32_t _ebss[];
+extern std::uint32_t _estack[];
+}
+
+std::uintptr_t stack_pointer() {
+    std::uintptr_t sp = 0;
+    __asm volatile("mov %0, sp" : "=r"(sp));
+    return sp;
+}
+
+void paint_stack() {
+    const std::uintptr_t limit = stack_pointer() - kPaintMargin;
+    for (volatile std::uint32_t* p = _ebss; reinterpret_cast<std::uintptr_t>(p) < limit; ++p) {
+        *p = kStackPaint;
+    }
+}
+
+/// Bytes between the deepest stack word written and the top of RAM.
+std::uint32_t stack_used() {
+    const volatile std::uint32_t* p = _ebss;
+    while (p < _estack && *p == kStackPaint) {
+        ++p;
+    }
+    return static_cast<std::uint32_t>(reinterpret_cast<std::uintptr_t>(_estack) -
+                                      reinterpret_cast<std::uintptr_t>(p));
+}
+
+void report_stack() {
+    char text[48] = "replay: stack used ";
+    std::size_t n = 19;
+    char digits[12] = {};
+    std::size_t d = 0;
+    for (std::uint32_t v = stack_used(); d == 0 || v != 0; v /= 10U) {
+        digits[d++] = static_cast<char>('0' + v % 10U);
+    }
+    while (d > 0) {
+        text[n++] = digits[--d];
+    }
+    for (const char c : " bytes\n") {
+        text[n++] = c; // copies the terminating NUL too
+    }
+    (void)hal::semihosting::call(hal::semihosting::Op::Write0, text);
+}
+
 bool same_word(const char* a, const char* b) {
     std::size_t i = 0;
     for (; a[i] != '\0' && b[i] != '\0'; ++i) {
@@ -48,6 +102,7 @@ bool same_word(const char* a, const char* b) {
 } // namespace
 
 int app_main() {
+    paint_stack();
     board::init();
     char cmdline[160] = {};
     if (hal::semihosting::command_line(cmdline, sizeof cmdline) < 0 || cmdline[0] == '\0') {
@@ -100,5 +155,9 @@ int app_main() {
         (void)application->step();
     }
     board::console().flush();
-    return g_bus.failed() ? 3 : 0;
+    if (g_bus.failed()) {
+        return 3;
+    }
+    report_stack();
+    return 0;
 }
