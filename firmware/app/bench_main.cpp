@@ -11,6 +11,8 @@
 #include "firmware/boards/board.hpp"
 #include "fusion/filter/classic.hpp"
 #include "fusion/filter/robust.hpp"
+#include "fusion/interpolation.hpp"
+#include "fusion/quaternion.hpp"
 #include "hal/cortex_m/mmio.hpp"
 
 namespace {
@@ -156,6 +158,50 @@ extern "C" __attribute__((noinline)) UpdateResult bench_update_robust_fixed(Robu
 }
 #endif
 
+#if defined(FIRMWARE_FILTER_FLOAT)
+// Maths operations of fusion/ (issue 3) on the float core: one noipa function each (not inlined,
+// not taken as pure and moved out of the timed region; its nm
+// size is the operation's code size), inputs from the recorded samples so no call is folded.
+using QuatF = fusion::Quaternion<float>;
+struct MathsInput {
+    QuatF a;
+    QuatF b;
+    Vec3<float> v;
+    float t;
+};
+extern "C" __attribute__((noipa)) QuatF bench_maths_multiply(const MathsInput& in) {
+    return in.a * in.b;
+}
+extern "C" __attribute__((noipa)) Vec3<float> bench_maths_rotate(const MathsInput& in) {
+    return in.a.rotate(in.v);
+}
+extern "C" __attribute__((noipa)) QuatF bench_maths_slerp(const MathsInput& in) {
+    return fusion::slerp(in.a, in.b, in.t);
+}
+/// Unit quaternions a, b from two recorded samples' gyro (as rotation axes), a vector from the
+/// accelerometer, t in [0, 1).
+MathsInput maths_input(std::size_t i) {
+    const auto& r = bench::kInputF[i];
+    const auto& s = bench::kInputF[(i + 1) % bench::kSamples];
+    const QuatF a = QuatF{1.0f, r[0], r[1], r[2]}.normalized();
+    const QuatF b = QuatF{0.5f, s[0], s[1], s[2]}.normalized();
+    return {a, b, {r[3], r[4], r[5]}, static_cast<float>(i % 16U) / 16.0f};
+}
+template <class Fn> Stats run_maths(Fn fn) {
+    Stats stats;
+    for (std::size_t i = 0; i < bench::kSamples; ++i) {
+        const MathsInput in = maths_input(i);
+        const std::uint32_t before = systick_now();
+        const auto out = fn(in);
+        const std::uint32_t after = systick_now();
+        __asm volatile("" : : "r"(&out) : "memory");
+        const std::uint32_t ticks = (before - after) & 0x00FFFFFFU;
+        stats.add(to_instructions(ticks > g_overhead_ticks ? ticks - g_overhead_ticks : 0U));
+    }
+    return stats;
+}
+#endif
+
 int app_main() {
     board::init();
     start_free_running_systick();
@@ -174,6 +220,9 @@ int app_main() {
     report("classic", run(classic, bench_update_classic, float_input));
     Robust<float> robust{Robust<float>::coefficients(fusion::filter::RobustSettings{})};
     report("robust", run(robust, bench_update_robust, float_input));
+    report("maths-multiply", run_maths(bench_maths_multiply));
+    report("maths-rotate", run_maths(bench_maths_rotate));
+    report("maths-slerp", run_maths(bench_maths_slerp));
 #endif
 #if defined(FIRMWARE_FILTER_FIXED)
     Classic<Q24> classic_fixed{kClassicFixed};
