@@ -115,7 +115,8 @@ template <class T> Quaternion<T> axis_quaternion(int axis, T angle_rad) {
 }
 
 template <class T> T wrap_signed_pi(T a) {
-    return a > pi_v<T> ? a - T(2) * pi_v<T> : (a < -pi_v<T> ? a + T(2) * pi_v<T> : a);
+    const T pi = pi_v<T>;
+    return a > pi ? a - T(2) * pi : (a < -pi ? a + T(2) * pi : a);
 }
 
 } // namespace detail

@@ -237,6 +237,10 @@ class Analysis:
 
     def worst(self, name, path=()):
         """(bytes, deepest path) of the call tree rooted at `name`."""
+        copies = self.g.bare.get(name, []) if name not in self.g.frame else []
+        if len(copies) > 1:
+            # An inline function emitted by several objects (the linker keeps one): the worst.
+            return max((self.worst(c, path) for c in copies), key=lambda r: r[0])
         name = self.resolve(name)
         if name in path:
             self.problems.append("recursion: " + " -> ".join(path + (name,)))
@@ -305,8 +309,9 @@ def display(names):
         pass
     out = []
     for n in names:
+        n = n.split(" [clone")[0].removesuffix(" const")
         depth, text = 0, ""
-        for ch in n.split(" [clone")[0]:
+        for ch in n:
             if ch in "<(":
                 depth += 1
             elif ch in ">)":

@@ -14,9 +14,14 @@ if [ $# -gt 0 ]; then
     presets=("$@")
 else
     bash toolchain/check_format.sh
+    bash toolchain/check_tidy.sh
+    bash toolchain/check_cppcheck.sh
 fi
 for preset in "${presets[@]}"; do
     echo "==== ${preset}"
     cmake --workflow --preset "${preset}"
 done
+if [ $# -eq 0 ]; then
+    bash toolchain/check_stack.sh # worst-case stack of every firmware image vs __stack_size
+fi
 echo "==== all presets passed: ${presets[*]}"

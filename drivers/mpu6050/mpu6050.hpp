@@ -296,7 +296,7 @@ template <class Bus, class Clock> class Mpu6050 {
   private:
     Status write_offsets() {
         std::uint8_t bytes[6];
-        for (unsigned i = 0; i < 3; ++i) {
+        for (std::size_t i = 0; i < 3; ++i) {
             const auto u = static_cast<std::uint16_t>(offsets_[i]);
             bytes[2 * i] = static_cast<std::uint8_t>(u >> 8);
             bytes[2 * i + 1] = static_cast<std::uint8_t>(u & 0xFFu);
@@ -308,7 +308,7 @@ template <class Bus, class Clock> class Mpu6050 {
         if (const Status s = io_.read(Reg::XG_OFFS_USRH, bytes, 6); !s.ok()) {
             return s;
         }
-        for (unsigned i = 0; i < 3; ++i) {
+        for (std::size_t i = 0; i < 3; ++i) {
             if (be16(bytes[2 * i], bytes[2 * i + 1]) != offsets_[i]) {
                 ++health_.bad_registers;
                 return fail(ErrorCode::ConfigMismatch,

@@ -13,7 +13,7 @@
 namespace mpu6050 {
 
 /// Longest burst this layer moves at once (the FIFO reader reads several packets per burst).
-inline constexpr std::size_t MAX_BURST_BYTES = 4 * 14;
+inline constexpr std::size_t MAX_BURST_BYTES = std::size_t{4} * 14;
 
 template <class Bus> class RegisterIo {
     static_assert(hal::is_i2c_bus_v<Bus>, "Bus must satisfy hal::is_i2c_bus (hal/i2c.hpp)");

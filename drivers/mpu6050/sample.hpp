@@ -37,7 +37,7 @@ constexpr RawSample decode_sample(const std::uint8_t (&b)[SAMPLE_BLOCK_BYTES]) {
 
 /// -v, with INT16_MIN mapped to INT16_MAX instead of overflowing.
 constexpr std::int16_t negate_saturating(std::int16_t v) {
-    return v == INT16_MIN ? INT16_MAX : static_cast<std::int16_t>(-v);
+    return v == INT16_MIN ? std::int16_t{INT16_MAX} : static_cast<std::int16_t>(-v);
 }
 
 /// Board axis i = sign[i] * chip axis source[i]; the same for accel and gyro.

@@ -79,7 +79,7 @@ int app_main() {
         while (clock.now_us() < deadline) {
             application->poll_commands(board::console());
         }
-        if (clock.now_us() > deadline + 4U * period) {
+        if (clock.now_us() > deadline + std::uint64_t{4} * period) {
             deadline = clock.now_us(); // far behind (a re-init stalled): resynchronise
         }
         (void)application->step();

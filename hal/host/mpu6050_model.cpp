@@ -183,7 +183,7 @@ void Mpu6050Model::sample_tick(std::size_t index) {
     const ModelSample s = output_for(index);
     const std::int16_t words[7] = {s.ax, s.ay, s.az, s.temp, s.gx, s.gy, s.gz};
     std::uint8_t* out = &regs_[R(Reg::ACCEL_XOUT_H)];
-    for (unsigned i = 0; i < 7; ++i) {
+    for (std::size_t i = 0; i < 7; ++i) {
         const auto u = static_cast<std::uint16_t>(words[i]);
         out[2 * i] = static_cast<std::uint8_t>(u >> 8);
         out[2 * i + 1] = static_cast<std::uint8_t>(u & 0xFF);

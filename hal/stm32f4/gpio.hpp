@@ -31,6 +31,7 @@ struct PinConfig {
 };
 
 inline void configure(std::uintptr_t port, std::uint32_t pin, PinConfig c) {
+    pin &= 15U; // pins 0..15: every shift below stays defined for any argument
     const std::uint32_t two = pin * 2U;
     // Alternate function number first, so the pin never drives a wrong function.
     const std::uintptr_t afr = pin < 8U ? AFRL : AFRH;
@@ -43,6 +44,7 @@ inline void configure(std::uintptr_t port, std::uint32_t pin, PinConfig c) {
 }
 
 inline void write(std::uintptr_t port, std::uint32_t pin, bool high) {
+    pin &= 15U; // pins 0..15: the shift stays defined for any argument
     mmio::reg32(port + BSRR) = high ? (1U << pin) : (1U << (pin + 16U));
 }
 

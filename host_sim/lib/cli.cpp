@@ -78,7 +78,7 @@ std::optional<Parsed> Parser::parse(const std::vector<std::string>& args) {
             if (eq != std::string::npos) {
                 inline_value = name.substr(eq + 1);
                 has_inline = true;
-                name = name.substr(0, eq);
+                name.resize(eq);
                 shown = "--" + name;
             }
             spec = find_long(name);

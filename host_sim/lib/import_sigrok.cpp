@@ -1,8 +1,10 @@
 #include "host_sim/lib/import_sigrok.hpp"
 
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <set>
@@ -16,6 +18,30 @@ using hal::host::TraceRecord;
 using hal::host::TraceStatus;
 
 namespace {
+
+/// "START-END " at the start of a line (sample numbers, then any blanks): the two numbers and
+/// the length of that prefix. Parsed with strtoull (like "%llu-%llu %n", but an out-of-range
+/// number is rejected instead of being undefined).
+bool sample_range(const std::string& line, unsigned long long& a, unsigned long long& b,
+                  std::size_t& consumed) {
+    const char* begin = line.c_str();
+    char* end = nullptr;
+    errno = 0;
+    a = std::strtoull(begin, &end, 10);
+    if (end == begin || *end != '-') {
+        return false;
+    }
+    const char* second = end + 1;
+    b = std::strtoull(second, &end, 10);
+    if (end == second || errno == ERANGE) {
+        return false;
+    }
+    while (std::isspace(static_cast<unsigned char>(*end)) != 0) {
+        ++end;
+    }
+    consumed = static_cast<std::size_t>(end - begin);
+    return true;
+}
 
 struct Phase {
     bool read = false;
@@ -202,10 +228,9 @@ class Importer {
         // START-END NAME: ANNOTATION
         unsigned long long a = 0;
         unsigned long long b = 0;
-        int consumed = 0;
-        const bool numbered =
-            std::sscanf(line.c_str(), "%llu-%llu %n", &a, &b, &consumed) == 2 && consumed > 0;
-        const std::string rest = numbered ? line.substr(static_cast<std::size_t>(consumed)) : line;
+        std::size_t consumed = 0;
+        const bool numbered = sample_range(line, a, b, consumed);
+        const std::string rest = numbered ? line.substr(consumed) : line;
         const std::size_t colon = rest.find(": ");
         if (colon == std::string::npos || colon == 0 || rest.find(' ') < colon) {
             err = where() + "expected 'START-END i2c-N: ANNOTATION' (sigrok-cli -A i2c=... " +

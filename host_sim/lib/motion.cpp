@@ -49,7 +49,7 @@ Q scenario_tilt(const ScenarioOptions& o) {
 
 class StaticMotion final : public Motion {
   public:
-    explicit StaticMotion(Q q) : q_{q} {}
+    explicit StaticMotion(const Q& q) : q_{q} {}
     MotionState at(double /*t_s*/) const override { return {q_, vec(0, 0, 0), vec(0, 0, 0)}; }
 
   private:
@@ -59,7 +59,7 @@ class StaticMotion final : public Motion {
 /// Rest, then a constant body rate about one sensor axis: q(t) = exp(w (t - rest) / 2).
 class ConstantRotation final : public Motion {
   public:
-    ConstantRotation(V axis, double rate_rad_s, double rest_s)
+    ConstantRotation(const V& axis, double rate_rad_s, double rest_s)
         : axis_{axis}, rate_{rate_rad_s}, rest_s_{rest_s} {}
     MotionState at(double t_s) const override {
         const double moving = std::max(0.0, t_s - rest_s_);

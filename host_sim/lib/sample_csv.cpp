@@ -43,7 +43,7 @@ std::size_t rstrip(char* s) {
 std::string quoted(const char* begin, const char* end) {
     std::string text(begin, end);
     if (text.size() > 40) {
-        text = text.substr(0, 40) + "...";
+        text.replace(40, std::string::npos, "...");
     }
     return "'" + text + "'";
 }
@@ -201,7 +201,7 @@ LoadResult load_sample_csv(const std::string& path) {
                 return fail(path + ":" + std::to_string(line) +
                             ": expected more data, read failed (" + message + ")");
             }
-            if (!gzeof(file.get())) {
+            if (gzeof(file.get()) == 0) {
                 return fail(path + ":" + std::to_string(line) +
                             ": expected text, found a NUL byte");
             }

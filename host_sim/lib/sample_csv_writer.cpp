@@ -27,7 +27,7 @@ bool write_sample_csv(const std::string& path, const SampleFile& file, std::stri
     std::string text;
     text.reserve(file.rows.size() * 80 + 1024);
     for (const auto& [key, value] : file.header) {
-        text += "# " + key + ": " + value + "\n";
+        text.append("# ").append(key).append(": ").append(value).append("\n");
     }
     text += SAMPLE_CSV_COLUMNS;
     text += "\n";

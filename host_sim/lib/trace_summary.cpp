@@ -60,7 +60,7 @@ std::string format_summary(const TraceSummary& s, const hal::host::Trace& trace,
                            const std::string& name) {
     std::string out = "trace: " + name + " (imu-trace " + std::to_string(trace.version) + ")\n";
     for (const auto& [k, v] : trace.metadata) {
-        out += "  " + k + ": " + v + "\n";
+        out.append("  ").append(k).append(": ").append(v).append("\n");
     }
     out += "transactions: " + std::to_string(s.transactions) +
            ", recoveries: " + std::to_string(s.recoveries) + "\n";

@@ -25,6 +25,7 @@ __attribute__((optimize("no-tree-loop-distribute-patterns"), noreturn)) void Res
     for (std::uint32_t* dst = _sbss; dst < _ebss; ++dst) {
         *dst = 0;
     }
+    // cppcheck-suppress comparePointers ; the linker defines both ends of one array
     for (InitFunction* f = __init_array_start; f < __init_array_end; ++f) {
         (*f)();
     }
