@@ -123,7 +123,8 @@ int run(const std::vector<std::string>& args) {
     std::ifstream uart(uart_path, std::ios::binary);
     const std::string bytes((std::istreambuf_iterator<char>(uart)),
                             std::istreambuf_iterator<char>());
-    const auto decoded = imu_sim::decode::decode_bytes(bytes, imu_sim::decode::StreamMode::binary);
+    auto decoded = imu_sim::decode::decode_bytes(bytes, imu_sim::decode::StreamMode::binary);
+    imu_sim::use_row_times(loaded, decoded.rows);
     if (const auto keep = parsed->get("uart-out")) {
         std::ofstream(*keep, std::ios::binary) << bytes;
     }

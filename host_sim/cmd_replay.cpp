@@ -47,7 +47,8 @@ int run_through_app(const std::string& in, const imu_sim::FilterOptions& options
     if (options.beta) {
         app.beta = static_cast<float>(*options.beta);
     }
-    const auto result = imu_sim::replay_through_app(*loaded.trace, in, app);
+    auto result = imu_sim::replay_through_app(*loaded.trace, in, app);
+    imu_sim::use_row_times(loaded, result.rows);
     if (!result.error.empty()) {
         std::fprintf(stderr, "imu-sim replay: %s\n", result.error.c_str());
         return 1;

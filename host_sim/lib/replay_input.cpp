@@ -3,6 +3,7 @@
 #include <zlib.h>
 
 #include "host_sim/lib/import_csv.hpp"
+#include "host_sim/lib/sample_csv.hpp"
 #include "host_sim/lib/trace_format.hpp"
 
 namespace imu_sim {
@@ -27,10 +28,19 @@ ReplayInput load_replay_input(const std::string& path) {
         in.error = parsed.error;
         return in;
     }
-    auto imported = import_csv_file(path);
+    const LoadResult loaded = load_sample_csv(path);
     in.from_csv = true;
+    if (!loaded.file) {
+        in.error = loaded.error;
+        return in;
+    }
+    auto imported = import_samples(*loaded.file, path);
     in.trace = std::move(imported.trace);
     in.error = imported.error;
+    in.row_times_s.reserve(loaded.file->rows.size());
+    for (const auto& row : loaded.file->rows) {
+        in.row_times_s.push_back(row.t_s);
+    }
     return in;
 }
 
