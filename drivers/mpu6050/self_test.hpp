@@ -41,8 +41,9 @@ constexpr TrimCodes decode_trim_codes(const std::uint8_t (&st)[4]) {
     TrimCodes t{};
     for (unsigned i = 0; i < 3; ++i) {
         t.gyro[i] = static_cast<std::uint8_t>(st[i] & self_test::XG_TEST_MASK);
-        t.accel[i] = static_cast<std::uint8_t>(((st[i] >> self_test::A_TEST_HI_SHIFT) << 2) |
-                                               ((st[3] >> (4u - 2u * i)) & 3u));
+        t.accel[i] =
+            static_cast<std::uint8_t>(((unsigned{st[i]} >> self_test::A_TEST_HI_SHIFT) << 2u) |
+                                      ((unsigned{st[3]} >> (4u - 2u * i)) & 3u));
     }
     return t;
 }
