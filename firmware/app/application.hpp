@@ -26,6 +26,7 @@ struct AppSettings {
     protocol::TextOptions text{};
     std::uint8_t bring_up_attempts = 4; ///< driver.init() calls, back-off 100 ms doubling
     bool announce = true;               ///< status lines (sensor found, errors) on the UART
+    bool calibrate_at_start = false;    ///< gyro calibration right after bring-up (float builds)
 };
 
 struct AppCounters {
@@ -74,6 +75,9 @@ template <class Bus, class Clock, class Uart, class Filters> class Application {
             if (status.ok()) {
                 report_sensor();
                 have_last_ = false;
+                if (settings_.calibrate_at_start) {
+                    calibrate(0); // refuses, with the reason, when the sensor moves
+                }
                 return status;
             }
             report_error("sensor bring-up failed: ", status.error());

@@ -80,7 +80,10 @@ int app_main() {
             application->poll_commands(board::console());
         }
         if (clock.now_us() > deadline + std::uint64_t{4} * period) {
-            deadline = clock.now_us(); // far behind (a re-init stalled): resynchronise
+            // Far behind (a re-initialisation stalled): resynchronise and wait a whole period,
+            // so the next read gets a new sample rather than the one the re-init just read.
+            deadline = clock.now_us();
+            continue;
         }
         (void)application->step();
     }

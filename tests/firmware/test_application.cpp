@@ -1,0 +1,175 @@
+// The application loop (firmware/app/application.hpp) over the MPU-6050 register model and a
+// simulated clock: what reaches the UART per sample, the missed-sample count, a failed read,
+// commands, and the bring-up report. The UART bytes are decoded by the host decoder, an
+// implementation independent of the encoder.
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "firmware/app/application.hpp"
+#include "hal/host/fault_bus.hpp"
+#include "hal/host/mpu6050_model.hpp"
+#include "hal/host/sim_clock.hpp"
+#include "host_sim/lib/decode_session.hpp"
+#include "host_sim/lib/frame_decoder.hpp"
+
+namespace {
+using hal::host::FaultBus;
+using hal::host::Mpu6050Model;
+using hal::host::SimClock;
+
+struct StringSink {
+    std::string bytes;
+    void write(const std::uint8_t* data, std::size_t n) {
+        bytes.append(reinterpret_cast<const char*>(data), n);
+    }
+};
+
+struct StringSource {
+    std::string bytes;
+    std::size_t at = 0;
+    bool read(std::uint8_t& b) {
+        if (at >= bytes.size()) {
+            return false;
+        }
+        b = static_cast<std::uint8_t>(bytes[at++]);
+        return true;
+    }
+};
+
+using Bus = FaultBus<Mpu6050Model>;
+using App = app::Application<Bus, SimClock, StringSink, app::FloatFilters>;
+
+struct Rig {
+    SimClock clock;
+    Mpu6050Model model{clock};
+    Bus bus{model};
+    StringSink uart;
+    App application;
+    explicit Rig(app::AppSettings settings = {}) : application{bus, clock, uart, settings} {}
+
+    /// One sample period later, then one step.
+    mpu6050::Status tick(std::uint32_t periods = 1) {
+        clock.advance_us(std::uint64_t{periods} * application.period_us());
+        return application.step();
+    }
+    imu_sim::decode::DecodeRun decoded(bool text = false) const {
+        return imu_sim::decode::decode_bytes(uart.bytes, text
+                                                             ? imu_sim::decode::StreamMode::text
+                                                             : imu_sim::decode::StreamMode::binary);
+    }
+};
+
+/// The OR of the status flags of every sample frame in `bytes` (host decoder).
+std::uint8_t all_flags(const std::string& bytes) {
+    std::uint8_t flags = 0;
+    imu_sim::decode::BinaryFrameDecoder decoder{
+        imu_sim::decode::DecodeSinks{[&](const imu_sim::decode::DecodedSample& s) {
+                                         flags = static_cast<std::uint8_t>(flags | s.flags);
+                                     },
+                                     nullptr}};
+    decoder.feed(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size());
+    decoder.finish();
+    return flags;
+}
+
+TEST(Application, ReportsTheSensorOnTheUartAfterBringUp) {
+    Rig rig;
+    ASSERT_TRUE(rig.application.bring_up().ok());
+    const imu_sim::decode::DecodeRun run = rig.decoded();
+    EXPECT_EQ(run.stats.messages, 1U);
+    EXPECT_EQ(run.rows.size(), 0U);
+    EXPECT_NE(rig.uart.bytes.find("WHO_AM_I 0x68"), std::string::npos);
+}
+
+TEST(Application, SendsOneFrameWithTheSampleTimePerSampleLevelAtRest) {
+    Rig rig;
+    ASSERT_TRUE(rig.application.bring_up().ok());
+    for (int i = 0; i < 50; ++i) {
+        ASSERT_TRUE(rig.tick().ok());
+    }
+    const auto run = rig.decoded();
+    ASSERT_EQ(run.rows.size(), 50U);
+    EXPECT_EQ(run.stats.crc_errors, 0U);
+    EXPECT_EQ(run.stats.gaps, 0U);
+    // The model rests level (+1 g on z): the estimate is the identity up to Q30 resolution.
+    EXPECT_NEAR(run.rows.back().qw, 1.0, 1e-6);
+    EXPECT_NEAR(run.rows.back().qx, 0.0, 1e-6);
+    // Frame times are the driver's read times, one configured period apart (200 Hz).
+    EXPECT_NEAR(run.rows[1].t_s - run.rows[0].t_s, 0.005, 1e-9);
+    EXPECT_EQ(rig.application.counters().samples, 50U);
+    EXPECT_EQ(rig.application.counters().outputs, 50U);
+}
+
+TEST(Application, CountsSamplesLostBetweenReadsAndFlagsTheNextFrame) {
+    Rig rig;
+    ASSERT_TRUE(rig.application.bring_up().ok());
+    ASSERT_TRUE(rig.tick().ok());
+    ASSERT_TRUE(rig.tick(4).ok()); // three sample periods passed without a read
+    EXPECT_EQ(rig.application.counters().missed, 3U);
+    const auto run = rig.decoded();
+    ASSERT_EQ(run.rows.size(), 2U);
+    EXPECT_NE(all_flags(rig.uart.bytes) & protocol::status::kSamplesMissed, 0);
+}
+
+TEST(Application, AFailedReadGivesNoFrameAndFlagsTheNextOne) {
+    Rig rig;
+    ASSERT_TRUE(rig.application.bring_up().ok());
+    ASSERT_TRUE(rig.tick().ok());
+    rig.bus.add({hal::host::BusFault::Kind::Timeout, rig.bus.transactions(), 1});
+    EXPECT_FALSE(rig.tick().ok());
+    ASSERT_TRUE(rig.tick().ok());
+    EXPECT_EQ(rig.application.counters().read_errors, 1U);
+    const auto run = rig.decoded();
+    EXPECT_EQ(run.rows.size(), 2U); // the failed read sent nothing
+    EXPECT_NE(all_flags(rig.uart.bytes) & protocol::status::kSensorError, 0);
+}
+
+TEST(Application, CommandsSwitchTheModeDividerAndFilterAndRejectGarbage) {
+    Rig rig;
+    ASSERT_TRUE(rig.application.bring_up().ok());
+    StringSource rx{"mode text\r\ndiv 2\nfilter classic\n\x01\x02zz\nfilter robust-fixed\n"};
+    rig.application.poll_commands(rx);
+    rig.application.poll_commands(rx); // bounded per call: the rest arrives on the next poll
+    EXPECT_EQ(rig.application.divider(), 2U);
+    EXPECT_EQ(rig.application.filters().selected(), app::FilterChoice::Classic);
+    EXPECT_EQ(rig.application.counters().commands, 4U);       // incl. the refused filter
+    EXPECT_EQ(rig.application.counters().command_errors, 2U); // garbage line, fixed filter
+    rig.uart.bytes.clear();
+    for (int i = 0; i < 10; ++i) {
+        ASSERT_TRUE(rig.tick().ok());
+    }
+    const auto run = rig.decoded(true);
+    EXPECT_EQ(run.rows.size(), 5U); // every 2nd sample, as text lines
+    EXPECT_EQ(run.stats.malformed, 0U);
+}
+
+TEST(Application, RaisesTheDividerUntilTheOutputFitsTheBaudRate) {
+    app::AppSettings settings;
+    settings.sensor.sample_rate_hz = 1000;
+    settings.baud = 115200;
+    settings.mode = protocol::OutputMode::Text;
+    Rig rig{settings};
+    // A text line of at most 71 bytes is 710 bits: 162 lines/s at 115200 baud, so 1 kHz needs
+    // every 7th sample (docs/protocol.md).
+    EXPECT_EQ(rig.application.divider(), 7U);
+}
+
+TEST(Application, MissedSamplesFollowTheConfiguredPeriod) {
+    EXPECT_EQ(app::sample_period_us(mpu6050::Config{}), 5000U); // 200 Hz
+    EXPECT_EQ(app::missed_between(5000, 5000), 0U);
+    EXPECT_EQ(app::missed_between(7500, 5000), 0U); // 1.5 periods: jitter, not a loss
+    EXPECT_EQ(app::missed_between(10000, 5000), 1U);
+    EXPECT_EQ(app::missed_between(20000, 5000), 3U);
+}
+
+TEST(Application, CalibratesAtStartWhenAskedAndTheSensorIsStill) {
+    app::AppSettings settings;
+    settings.calibrate_at_start = true;
+    Rig rig{settings};
+    ASSERT_TRUE(rig.application.bring_up().ok());
+    EXPECT_NE(rig.uart.bytes.find("gyro offsets written"), std::string::npos);
+}
+
+} // namespace
