@@ -8,10 +8,9 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 mkdir -p build/cppcheck
 start=$(date +%s)
-# Temporary: files another helper is changing right now (see the report of the analysis work).
-# pending: performance work in progress
-pending=(--suppress=incorrectLogicOperator:fusion/fixed/q.hpp
-         --suppress=uselessCallsSubstr:hal/host/replay_bus.cpp)
+# Temporary --suppress=id:file options while another change to a file is in progress (empty:
+# every suppression is in place, next to its reason).
+pending=()
 status=0
 cppcheck -q -j2 -I. --std=c++17 --language=c++ --enable=warning,performance,portability \
     --inline-suppr --error-exitcode=1 --cppcheck-build-dir=build/cppcheck \

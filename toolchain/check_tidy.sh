@@ -13,9 +13,9 @@ cd "$(dirname "$0")/.."
 build=build/tidy
 tidy=$(command -v clang-tidy-14 || command -v clang-tidy)
 
-# Temporary: files another helper is changing right now; their findings are listed, not fatal.
-# pending: performance work in progress
-pending=(fusion/filter/arith.hpp firmware/app/filter_bank.hpp hal/host/replay_bus.cpp)
+# Files whose findings are listed but not fatal, e.g. while another change to them is in
+# progress (empty: every file is held to zero findings).
+pending=()
 
 cmake -S . -B "${build}" -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCMAKE_EXPORT_COMPILE_COMMANDS=ON \
     >"${build}.configure.log" 2>&1 || { cat "${build}.configure.log" >&2; exit 1; }

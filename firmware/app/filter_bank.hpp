@@ -22,6 +22,8 @@ namespace app {
 struct FixedScale {
     std::int64_t mul;
     static constexpr FixedScale of(double si_per_lsb) {
+        // si_per_lsb > 0: +0.5 and truncation round to nearest (std::llround is not constexpr).
+        // NOLINTNEXTLINE(bugprone-incorrect-roundings)
         return FixedScale{static_cast<std::int64_t>(si_per_lsb * 1099511627776.0 + 0.5)};
     }
     constexpr std::int32_t apply(std::int16_t raw) const {

@@ -108,6 +108,8 @@ template <int F> struct Arith<fixed::Q<F>> {
     }
     /// A squared-norm threshold (value v, e.g. (2 deg/s)^2 in rad^2/s^2) in Norm2 units.
     static constexpr std::uint64_t norm2_constant(double v) {
+        // v >= 0, so +0.5 and truncation round to nearest; std::lround is not constexpr in C++17.
+        // NOLINTNEXTLINE(bugprone-incorrect-roundings)
         return static_cast<std::uint64_t>(v * static_cast<double>(std::uint64_t{1} << F) *
                                               static_cast<double>(std::uint64_t{1} << F) +
                                           0.5);

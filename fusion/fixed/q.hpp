@@ -47,6 +47,7 @@ template <int F> class Q {
     /// Nearest representable value, saturated. Compile-time constants and host code only.
     static constexpr Q from_double(double v) {
         const double scaled = v * static_cast<double>(std::int64_t{1} << F);
+        // cppcheck-suppress incorrectLogicOperator ; true for NaN only, which compares false
         if (!(scaled >= 0.0) && !(scaled < 0.0)) { // NaN -> 0
             return Q{};
         }

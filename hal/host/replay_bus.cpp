@@ -14,7 +14,9 @@ std::string describe_call(TraceOp op, std::uint8_t address, const std::uint8_t* 
     r.tx.assign(tx, tx + ntx);
     std::string text = format_record(r, false);
     // format_record ends in "<rx> ok"; replace that tail by the read length.
-    text = text.substr(0, text.rfind(" - ok"));
+    if (const std::size_t tail = text.rfind(" - ok"); tail != std::string::npos) {
+        text.erase(tail);
+    }
     if (op == TraceOp::WriteRead || op == TraceOp::Read) {
         text += " (read " + std::to_string(nrx) + ")";
     }
@@ -94,7 +96,7 @@ I2cStatus ReplayBus::replay(TraceOp op, std::uint8_t address, const std::uint8_t
     if (!expected.status.is_ok()) {
         return Err{expected.status.error};
     }
-    if (nrx > 0) {
+    if (rx != nullptr && nrx > 0) { // as the poisoning above: a null rx receives nothing
         std::memcpy(rx, expected.rx.data(), nrx);
     }
     return {};
