@@ -36,4 +36,13 @@ if(FUZZ AND CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
                          -P ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzzer.cmake)
         set_tests_properties(fuzz.${h} PROPERTIES LABELS "fuzz" TIMEOUT 600)
     endforeach()
+    # The fixed-point code also under clang's integer sanitizer: implicit truncating and
+    # sign-changing conversions, shifts, division by zero (signed overflow is UBSan's already).
+    # Unsigned wrap and unsigned shifts that drop bits are left out: the Q types' hot-path
+    # + - * and shifts wrap through uint32 on purpose (defined behaviour, headroom argued in
+    # fusion/fixed/q.hpp and each filter update).
+    target_compile_options(fuzz_filters PRIVATE -fsanitize=integer
+                           -fno-sanitize=unsigned-integer-overflow,unsigned-shift-base
+                           -fno-sanitize-recover=integer)
+    target_link_options(fuzz_filters PRIVATE -fsanitize=integer)
 endif()
