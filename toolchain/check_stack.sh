@@ -12,6 +12,7 @@ presets=(stm32f411-blackpill stm32f103-bluepill
          qemu-netduinoplus2 qemu-stm32vldiscovery qemu-stm32vldiscovery-armv6m)
 [ $# -gt 0 ] && presets=("$@")
 start=$(date +%s)
+mkdir -p build/tidy-stack # the build logs sit next to the build folders
 status=0
 for preset in "${presets[@]}"; do
     dir=build/tidy-stack/${preset}

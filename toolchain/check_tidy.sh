@@ -11,6 +11,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=build/tidy
+mkdir -p build/tidy-fw # the configure logs sit next to the build folders
 tidy=$(command -v clang-tidy-14 || command -v clang-tidy)
 
 # Files whose findings are listed but not fatal, e.g. while another change to them is in
