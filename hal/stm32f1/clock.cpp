@@ -1,6 +1,7 @@
 #include "hal/stm32f1/clock.hpp"
 
 #include "hal/cortex_m/mmio.hpp"
+#include "hal/stm32/ready_wait.hpp"
 #include "hal/stm32f1/rcc.hpp"
 
 namespace hal::stm32f1 {
@@ -10,22 +11,13 @@ using stm32::ClockFault;
 using stm32::ClockSource;
 using stm32::ClockTree;
 
-bool wait_set(std::uintptr_t address, std::uint32_t mask, std::uint32_t expected) {
-    for (std::uint32_t i = 0; i < stm32::kReadyPollLimit; ++i) {
-        if ((reg32(address) & mask) == expected) {
-            return true;
-        }
-    }
-    return false;
-}
-
 ClockTree fall_back_to_hsi(ClockFault fault) {
     reg32(RCC_CR) |= RCC_CR_HSION;
-    (void)wait_set(RCC_CR, RCC_CR_HSIRDY, RCC_CR_HSIRDY);
+    (void)stm32::wait_bits(RCC_CR, RCC_CR_HSIRDY, RCC_CR_HSIRDY);
     mmio::modify(RCC_CFGR,
                  RCC_CFGR_SW_MASK | RCC_CFGR_HPRE_MASK | RCC_CFGR_PPRE1_MASK | RCC_CFGR_PPRE2_MASK,
                  RCC_CFGR_SW_HSI);
-    (void)wait_set(RCC_CFGR, RCC_CFGR_SWS_MASK, RCC_CFGR_SWS_HSI);
+    (void)stm32::wait_bits(RCC_CFGR, RCC_CFGR_SWS_MASK, RCC_CFGR_SWS_HSI);
     reg32(RCC_CR) &= ~(RCC_CR_PLLON | RCC_CR_HSEON);
     return ClockTree{ClockSource::Hsi, fault, kHsiHz, kHsiHz, kHsiHz};
 }
@@ -35,7 +27,7 @@ stm32::ClockTree configure_clock_tree(std::uint32_t hse_hz, std::uint32_t pll_mu
     const std::uint32_t sysclk = hse_hz * pll_multiplier;
 
     reg32(RCC_CR) |= RCC_CR_HSEON;
-    if (!wait_set(RCC_CR, RCC_CR_HSERDY, RCC_CR_HSERDY)) {
+    if (!stm32::wait_bits(RCC_CR, RCC_CR_HSERDY, RCC_CR_HSERDY)) {
         return fall_back_to_hsi(ClockFault::HseTimeout);
     }
     // Wait states and prefetch before the clock goes up.
@@ -49,11 +41,11 @@ stm32::ClockTree configure_clock_tree(std::uint32_t hse_hz, std::uint32_t pll_mu
                      pllmul_field(pll_multiplier));
 
     reg32(RCC_CR) |= RCC_CR_PLLON;
-    if (!wait_set(RCC_CR, RCC_CR_PLLRDY, RCC_CR_PLLRDY)) {
+    if (!stm32::wait_bits(RCC_CR, RCC_CR_PLLRDY, RCC_CR_PLLRDY)) {
         return fall_back_to_hsi(ClockFault::PllTimeout);
     }
     mmio::modify(RCC_CFGR, RCC_CFGR_SW_MASK, RCC_CFGR_SW_PLL);
-    if (!wait_set(RCC_CFGR, RCC_CFGR_SWS_MASK, RCC_CFGR_SWS_PLL)) {
+    if (!stm32::wait_bits(RCC_CFGR, RCC_CFGR_SWS_MASK, RCC_CFGR_SWS_PLL)) {
         return fall_back_to_hsi(ClockFault::SwitchTimeout);
     }
     return ClockTree{ClockSource::HsePll, ClockFault::None, sysclk, sysclk / 2U, sysclk};

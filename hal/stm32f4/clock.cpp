@@ -1,6 +1,7 @@
 #include "hal/stm32f4/clock.hpp"
 
 #include "hal/cortex_m/mmio.hpp"
+#include "hal/stm32/ready_wait.hpp"
 #include "hal/stm32f4/rcc.hpp"
 
 namespace hal::stm32f4 {
@@ -10,23 +11,14 @@ using stm32::ClockFault;
 using stm32::ClockSource;
 using stm32::ClockTree;
 
-bool wait_set(std::uintptr_t address, std::uint32_t mask, std::uint32_t expected) {
-    for (std::uint32_t i = 0; i < stm32::kReadyPollLimit; ++i) {
-        if ((reg32(address) & mask) == expected) {
-            return true;
-        }
-    }
-    return false;
-}
-
 ClockTree fall_back_to_hsi(ClockFault fault) {
     // Select HSI, then stop the PLL and HSE. Bus prescalers /1: 16 MHz is within every limit.
     reg32(RCC_CR) |= RCC_CR_HSION;
-    (void)wait_set(RCC_CR, RCC_CR_HSIRDY, RCC_CR_HSIRDY);
+    (void)stm32::wait_bits(RCC_CR, RCC_CR_HSIRDY, RCC_CR_HSIRDY);
     mmio::modify(RCC_CFGR,
                  RCC_CFGR_SW_MASK | RCC_CFGR_PPRE1_MASK | RCC_CFGR_PPRE2_MASK | RCC_CFGR_HPRE_MASK,
                  RCC_CFGR_SW_HSI);
-    (void)wait_set(RCC_CFGR, RCC_CFGR_SWS_MASK, RCC_CFGR_SWS_HSI);
+    (void)stm32::wait_bits(RCC_CFGR, RCC_CFGR_SWS_MASK, RCC_CFGR_SWS_HSI);
     reg32(RCC_CR) &= ~(RCC_CR_PLLON | RCC_CR_HSEON);
     return ClockTree{ClockSource::Hsi, fault, kHsiHz, kHsiHz, kHsiHz};
 }
@@ -41,7 +33,7 @@ stm32::ClockTree configure_clock_tree(std::uint32_t hse_hz, PllConfig pll) {
     mmio::modify(PWR_CR, PWR_CR_VOS_MASK, PWR_CR_VOS_SCALE1);
 
     reg32(RCC_CR) |= RCC_CR_HSEON;
-    if (!wait_set(RCC_CR, RCC_CR_HSERDY, RCC_CR_HSERDY)) {
+    if (!stm32::wait_bits(RCC_CR, RCC_CR_HSERDY, RCC_CR_HSERDY)) {
         return fall_back_to_hsi(ClockFault::HseTimeout);
     }
 
@@ -52,15 +44,15 @@ stm32::ClockTree configure_clock_tree(std::uint32_t hse_hz, PllConfig pll) {
                  RCC_CFGR_HPRE_DIV1 | RCC_CFGR_PPRE1_DIV2 | RCC_CFGR_PPRE2_DIV1);
 
     reg32(RCC_CR) |= RCC_CR_PLLON;
-    if (!wait_set(RCC_CR, RCC_CR_PLLRDY, RCC_CR_PLLRDY)) {
+    if (!stm32::wait_bits(RCC_CR, RCC_CR_PLLRDY, RCC_CR_PLLRDY)) {
         return fall_back_to_hsi(ClockFault::PllTimeout);
     }
-    if (!wait_set(PWR_CSR, PWR_CSR_VOSRDY, PWR_CSR_VOSRDY)) {
+    if (!stm32::wait_bits(PWR_CSR, PWR_CSR_VOSRDY, PWR_CSR_VOSRDY)) {
         return fall_back_to_hsi(ClockFault::VosTimeout);
     }
 
     mmio::modify(RCC_CFGR, RCC_CFGR_SW_MASK, RCC_CFGR_SW_PLL);
-    if (!wait_set(RCC_CFGR, RCC_CFGR_SWS_MASK, RCC_CFGR_SWS_PLL)) {
+    if (!stm32::wait_bits(RCC_CFGR, RCC_CFGR_SWS_MASK, RCC_CFGR_SWS_PLL)) {
         return fall_back_to_hsi(ClockFault::SwitchTimeout);
     }
     return ClockTree{ClockSource::HsePll, ClockFault::None, sysclk, sysclk / 2U, sysclk};
