@@ -2,17 +2,18 @@
 // The few scalar operations the filter templates need beyond + - * and comparisons, for float and
 // for the fixed-point fusion::fixed::Q<F>. The filter code is written once over T and calls only
 // these, so the float and fixed variants run the same algorithm (house style: one template).
-//   constant(v)            compile-time constant (fixed: rounded at compile time, no run-time
-//   float) sq3 / sq4              squared norm as Norm2 (float; fixed: the exact uint64 sum of
-//   raw^2) below(n2, limit2)      n2 < limit2; false for NaN/inf (float); always true for fixed
-//   point positive(n2)           n2 > 0 usable(n2)             0 < n2 < 1e30 (float: false for NaN
-//   and inf); fixed: n2 != 0 nonzero(n2)            !(n2 <= 0): zero vector test that lets NaN
-//   through to usable() inv_norm(n2, k)        k / sqrt(n2) as InvNorm (k > 0 a gain folded into
-//   the normalisation) apply(c, r)            c * r: one component scaled by an InvNorm bound<B>(v)
-//   fixed: saturate to B bits (explicit input saturation); float: v dot2 / dot3            a b + c
-//   d (+ e f); fixed point rounds once half(v)                v / 2 (fixed: a rounded shift instead
-//   of a multiply) norm2_constant(v)      a squared-norm threshold in Norm2 units normalize3 scale
-//   to unit length; false (values unchanged) for the zero vector
+// - constant(v): compile-time constant (fixed: rounded at compile time, no run-time float).
+// - sq3 / sq4: squared norm as Norm2 (fixed: the exact uint64 sum of raw^2).
+// - below(n2, limit2): n2 < limit2; false for NaN/inf (float); always true for fixed point.
+// - positive(n2): n2 > 0. nonzero(n2): !(n2 <= 0), lets NaN through to usable().
+// - usable(n2): float 1e-30 <= n2 <= 1e30 (false for NaN and inf); fixed n2 != 0.
+// - inv_norm(n2, k): k / sqrt(n2) as InvNorm (a gain k > 0 folded into the normalisation);
+//   apply(c, r): one component scaled by an InvNorm.
+// - bound<B>(v): fixed: saturate to B bits (explicit input saturation); float: v.
+// - dot2 / dot3: a b + c d (+ e f); fixed point rounds once. half(v): v / 2 (fixed: a rounded
+//   shift instead of a multiply).
+// - norm2_constant(v): a squared-norm threshold in Norm2 units.
+// - normalize3: scale to unit length; false (values unchanged) for the zero vector.
 // Exact square root for float (std::sqrt: vsqrt.f32 on the M4F with -fno-math-errno); fixed point
 // uses the integer inverse square root of fusion/fixed/inv_sqrt.hpp on the exact int64 sum of
 // squares, so small vectors (a converged gradient of 1e-4) keep full precision.
@@ -41,8 +42,11 @@ template <> struct Arith<float> {
     /// vector is the whole finiteness guard.
     static FUSION_INLINE bool below(float n2, float limit2) { return n2 < limit2; }
     static FUSION_INLINE bool positive(float n2) { return n2 > 0.0f; }
-    /// A squared norm that can be normalised: in (0, 1e30); false for NaN and inf.
-    static FUSION_INLINE bool usable(float n2) { return n2 > 0.0f && n2 < 1e30f; }
+    /// A squared norm that can be normalised to full float precision: in [1e-30, 1e30]; false
+    /// for NaN and inf. The lower bound matters: a gradient step of length gain dt >= 1 (start-up
+    /// gain 2 and a 0.5 s gap) can cancel the quaternion to ~1e-21, whose square is denormal and
+    /// normalises to |q| = 1.00009 (found by fuzz_filters); such a p is kept out instead.
+    static FUSION_INLINE bool usable(float n2) { return n2 >= 1e-30f && n2 <= 1e30f; }
     /// Not exactly zero (NaN passes, so that it propagates to the final usable() check).
     static FUSION_INLINE bool nonzero(float n2) { return !(n2 <= 0.0f); }
     static FUSION_INLINE float inv_norm(float n2, float k = 1.0f) { return k / std::sqrt(n2); }

@@ -60,9 +60,9 @@ FUSION_INLINE bool madgwick_correct(Quaternion<T>& p, const Quaternion<T>& s, T 
     return true;
 }
 
-/// q <- p / |p|. Returns false, q unchanged, when |p|^2 is zero, NaN or infinite: the sample
-/// carried a non-finite or absurd value (this is where the guard catches a NaN gyro or
-/// accelerometer: NaN propagates into p, and one comparison sees it).
+/// q <- p / |p|. Returns false, q unchanged, when |p|^2 is not usable (Arith::usable): NaN,
+/// infinite, or for float so small that it cannot be normalised exactly (a correction step that
+/// cancelled the prediction: its direction is rounding noise, so the previous q is kept).
 template <class T, class A>
 FUSION_INLINE bool madgwick_normalize(Quaternion<T>& q, const Quaternion<T>& p) {
     const typename A::Norm2 n2 = A::sq4(p.w, p.x, p.y, p.z);

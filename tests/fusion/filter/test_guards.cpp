@@ -1,5 +1,6 @@
 // Every input guard of the four variants: non-finite input, dt <= 0 and huge, zero accelerometer,
 // exactly zero gradient, saturated values; the quaternion stays finite and of unit norm.
+#include <cstring>
 #include <limits>
 
 #include "filter_test_util.hpp"
@@ -102,6 +103,42 @@ TYPED_TEST(FloatGuards, RejectsNanAndInfinityInEveryInput) {
     }
     EXPECT_EQ(f.rejected_count(), expected);
     EXPECT_EQ(to_qd(f.quaternion()).w, 1.0);
+}
+
+float from_bits(std::uint32_t u) {
+    float f = 0.0f;
+    std::memcpy(&f, &u, sizeof f);
+    return f;
+}
+
+// Found by fuzz_filters (tests/fuzz/corpus/filters/regress_norm-1.000093): an upside-down
+// start (a = -2 g, so q = 180 deg about x, where the gradient is pure rounding noise), then a
+// sample with a denormal accelerometer and dt = 0.5 s at start-up gain 2: the normalised
+// gradient step of length 1 cancelled q to |p| ~ 1.7e-21, and normalising its denormal square
+// gave |q| = 1.000093. The filter must keep a unit quaternion (here: the previous one).
+TEST(FloatGuardsRegression, ACorrectionStepThatCancelsTheQuaternionKeepsAUnitOne) {
+    Robust<float> f;
+    const std::uint32_t samples[2][7] = {
+        {0x003ba300, 0x380064c4, 0x1e2000ff, 0x06ffec00, 0x0a380064, 0xc000063f, 0x000a7f13},
+        {0x0000ff17, 0x12003b01, 0x00000012, 0x00000000, 0x00000000, 0x003f8000, 0x3f000000}};
+    for (const auto& v : samples) {
+        f.update({from_bits(v[0]), from_bits(v[1]), from_bits(v[2])},
+                 {from_bits(v[3]), from_bits(v[4]), from_bits(v[5])}, from_bits(v[6]));
+        expect_unit_finite(f);
+    }
+    EXPECT_EQ(f.rejected_count(), 0u); // both samples were accepted (dt > 0, finite)
+    EXPECT_NEAR(std::fabs(to_qd(f.quaternion()).x), 1.0, 1e-6); // still upside down
+}
+
+// The start from an accelerometer within 1e-38 .. 1e-20 of straight down (w = 1 + az cancels):
+// a unit quaternion that is upside down (heading unobservable: only gravity is compared).
+TYPED_TEST(FloatGuards, StartFromAnAccelerometerAlmostStraightDownIsUpsideDown) {
+    for (const float tiny : {1e-20f, 3e-23f, 1e-30f, 1e-38f}) {
+        TypeParam f;
+        f.update({0.0f, 0.0f, 0.0f}, {tiny, tiny, -1.0f}, 0.01f);
+        expect_unit_finite(f);
+        EXPECT_NEAR(f.gravity().z, -1.0f, 1e-6f) << tiny;
+    }
 }
 
 TEST(FilterSettings, ValidationRejectsOutOfRangeValuesAndKeepsThePreviousSettings) {
