@@ -15,6 +15,7 @@
 // Source for the algebra: J. Sola, "Quaternion kinematics for the error-state Kalman filter"
 // (2017), sections 1-2 (Hamilton convention, eq. 12 product, eq. 115 rotation matrix).
 
+#include "fusion/detail/hamilton.hpp"
 #include "fusion/scalar.hpp"
 #include "fusion/vector3.hpp"
 
@@ -36,13 +37,12 @@ template <class T> struct Quaternion {
 
     constexpr Quaternion operator-() const { return {-w, -x, -y, -z}; }
 
-    /// Hamilton product (Sola 2017 eq. 12); (a * b) applies b first, then a. Each component is
-    /// written in one shape, p - q + (r + s) (w: p - q - (r + s)), the order Eigen's SSE kernel
-    /// uses, so compilers vectorise it with shuffles (the M4F has no SIMD: it is 16 multiplies and
-    /// 12 adds there either way).
+    /// Hamilton product (Sola 2017 eq. 12); (a * b) applies b first, then a. The formula and its
+    /// association are in fusion/detail/hamilton.hpp (hamilton_scalar, the reference); float on an
+    /// x86 host runs its SSE kernel, bit-identical to the scalar path. The M4F has no SIMD: 16
+    /// multiplies and 12 adds there.
     constexpr Quaternion operator*(const Quaternion& b) const {
-        return {w * b.w - x * b.x - (z * b.z + y * b.y), x * b.w - z * b.y + (y * b.z + w * b.x),
-                y * b.w - x * b.z + (z * b.x + w * b.y), z * b.w - y * b.x + (x * b.y + w * b.z)};
+        return detail::hamilton_product(*this, b);
     }
     constexpr Quaternion& operator*=(const Quaternion& b) { return *this = *this * b; }
 
