@@ -20,21 +20,28 @@ struct Decimal {
         return static_cast<float>(mantissa) / scale;
     }
 
-    /// The value times 1000, rounded half away from zero (e.g. Hz -> mHz).
+    /// The value times 1000, rounded half away from zero (e.g. Hz -> mHz). The division is 32-bit
+    /// (|mantissa| <= 2^31 and the divisor <= 10^9), so no 64-bit library division is linked.
     [[nodiscard]] constexpr std::int64_t to_milli() const {
-        std::int64_t v = std::int64_t{mantissa};
         if (decimals <= 3U) {
+            std::int64_t v = std::int64_t{mantissa};
             for (unsigned i = decimals; i < 3U; ++i) {
                 v *= 10;
             }
             return v;
         }
-        std::int64_t div = 1;
-        for (unsigned i = 3U; i < decimals; ++i) {
-            div *= 10;
+        if (decimals > 12U) {
+            return 0; // |mantissa| < 2^31 < 10^10 / 2: below half a milli
         }
-        const std::int64_t half = div / 2;
-        return v >= 0 ? (v + half) / div : -((-v + half) / div);
+        std::uint32_t div = 1; // 10^(decimals - 3) <= 10^9
+        for (unsigned i = 3U; i < decimals; ++i) {
+            div *= 10U;
+        }
+        // The magnitude in unsigned arithmetic (INT32_MIN included); + div / 2 stays below 2^32.
+        const std::uint32_t magnitude = mantissa < 0 ? 0U - static_cast<std::uint32_t>(mantissa)
+                                                     : static_cast<std::uint32_t>(mantissa);
+        const auto rounded = static_cast<std::int64_t>((magnitude + div / 2U) / div);
+        return mantissa < 0 ? -rounded : rounded;
     }
 };
 

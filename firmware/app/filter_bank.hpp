@@ -74,13 +74,19 @@ class FloatFilters {
     }
     [[nodiscard]] FilterChoice selected() const { return choice_; }
 
-    /// New gain; the filter validates it. False when rejected.
+    /// New gain for the selected filter, the other settings at their defaults (the only ones
+    /// this image runs); the filter validates it. False when rejected. The settings are built
+    /// from constants here rather than kept in members, so the compiler folds validate() and
+    /// coefficients() down to the beta-dependent parts.
     bool set_beta(float beta) {
-        classic_settings_.beta = beta;
-        robust_settings_.beta = beta;
-        return choice_ == FilterChoice::Classic
-                   ? classic_.configure(classic_settings_) == fusion::filter::SettingsError::ok
-                   : robust_.configure(robust_settings_) == fusion::filter::SettingsError::ok;
+        if (choice_ == FilterChoice::Classic) {
+            fusion::filter::ClassicSettings s{};
+            s.beta = beta;
+            return classic_.configure(s) == fusion::filter::SettingsError::ok;
+        }
+        fusion::filter::RobustSettings s{};
+        s.beta = beta;
+        return robust_.configure(s) == fusion::filter::SettingsError::ok;
     }
     void reset() {
         classic_.reset();
@@ -125,8 +131,6 @@ class FloatFilters {
 
   private:
     FilterChoice choice_ = kDefault;
-    fusion::filter::ClassicSettings classic_settings_{};
-    fusion::filter::RobustSettings robust_settings_{};
     fusion::filter::Classic<float> classic_{};
     fusion::filter::Robust<float> robust_{};
 };

@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "firmware/protocol/divide.hpp"
 #include "firmware/protocol/float_bits.hpp"
 
 namespace protocol {
@@ -39,11 +40,12 @@ constexpr std::uint32_t div10(std::uint32_t n) {
 constexpr std::size_t format_u64(char* out, std::uint64_t value) {
     char reversed[kMaxDecDigits] = {};
     std::size_t n = 0;
-    // 64-bit division is a library call on 32-bit cores (__aeabi_uldivmod): use it only for the
-    // digits above 32 bits, then finish with div10.
+    // The digits above 32 bits by the bit-serial division of divide.hpp (no 64-bit library
+    // division; rare: counters and times are 32-bit), then the fast div10 for the rest.
     while (value > 0xFFFFFFFFU) {
-        reversed[n++] = static_cast<char>('0' + static_cast<int>(value % 10U));
-        value /= 10U;
+        const DivMod64 d = divmod_u64_u32(value, 10U);
+        reversed[n++] = static_cast<char>('0' + static_cast<int>(d.remainder));
+        value = d.quotient;
     }
     auto low = static_cast<std::uint32_t>(value);
     do {

@@ -33,8 +33,9 @@ template <class T> class Classic : public FilterBase<T> {
     constexpr Classic() : c_(default_coefficients) {}
     constexpr explicit Classic(const Coefficients& c) : c_(c) {}
 
-    /// Validates and applies settings; on error the filter keeps its previous settings.
-    SettingsError configure(const Settings& s) {
+    /// Validates and applies settings; on error the filter keeps its previous settings. Inline
+    /// so that constant settings fold (settings.hpp, validate()).
+    FUSION_INLINE SettingsError configure(const Settings& s) {
         const SettingsError e = validate(s);
         if (e == SettingsError::ok) {
             c_ = coefficients(s);

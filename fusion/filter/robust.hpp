@@ -15,6 +15,8 @@
 //  5. acceleration rejection (|a| far from 1 g: sample kept out of the reference low-pass);
 //  6. gyro over-range recovery (start-up gain for a while after an axis nears full scale).
 // T = float, or fixed::Q24 for `robust-fixed`.
+#include <type_traits>
+
 #include "fusion/filter/filter_base.hpp"
 #include "fusion/filter/gradient.hpp"
 #include "fusion/filter/settings.hpp"
@@ -38,35 +40,60 @@ template <class T> class Robust : public FilterBase<T> {
         T gyro_limit, recovery_time;              ///< gyro_limit = 0: off
         bool init_from_accel, rest_bias, reject;
     };
+    /// Intermediate type of coefficients(): float for T = float, so that configure() at run
+    /// time (set_beta on the M4F) needs no soft double; double for fixed point, whose
+    /// coefficients are compile-time constants (a core without an FPU never calls configure()).
+    /// Quotients of two settings are correctly rounded either way (float(a / b) in double is
+    /// the float quotient, the double having more than 2 * 24 + 2 bits); the products below
+    /// round twice in float, and the default settings give the same bits as the former
+    /// all-double computation (tests/fusion/filter/test_coefficients.cpp).
+    using Real = std::conditional_t<std::is_same_v<T, float>, float, double>;
+    static constexpr T from_real(Real v) {
+        if constexpr (std::is_same_v<T, float>) {
+            return v;
+        } else {
+            return A::constant(v);
+        }
+    }
+    static constexpr typename A::Norm2 norm2_from_real(Real v) {
+        if constexpr (std::is_same_v<T, float>) {
+            return v;
+        } else {
+            return A::norm2_constant(v);
+        }
+    }
     static constexpr Coefficients coefficients(const Settings& s) {
-        constexpr double deg = 3.14159265358979323846 / 180.0;
-        const double dev = static_cast<double>(s.rest_gyro_dev_dps) * deg;
-        const double mx = static_cast<double>(s.rest_gyro_max_dps) * deg;
-        const double acc = static_cast<double>(s.rest_accel_g);
-        const double rj = static_cast<double>(s.accel_reject_g);
+        constexpr double deg_d = 3.14159265358979323846 / 180.0;
+        constexpr Real deg = static_cast<Real>(deg_d);
+        constexpr Real deg2 = static_cast<Real>(deg_d * deg_d); // (pi / 180)^2, rounded once
+        const auto real = [](float v) { return static_cast<Real>(v); };
+        // (x deg)^2 as x^2 deg^2: x^2 is exact for settings of up to 12 significant bits.
+        const Real dev2 = real(s.rest_gyro_dev_dps) * real(s.rest_gyro_dev_dps) * deg2;
+        const Real mx2 = real(s.rest_gyro_max_dps) * real(s.rest_gyro_max_dps) * deg2;
+        const Real acc = real(s.rest_accel_g);
+        const Real rj = real(s.accel_reject_g);
+        const Real one = 1;
         const bool ramp = s.startup_time_s > 0.0f;
         return {A::from_settings(s.beta),
                 A::from_settings(s.max_dt_s < A::dt_limit ? s.max_dt_s : A::dt_limit),
-                s.accel_tau_s > 0.0f ? A::constant(1.0 / static_cast<double>(s.accel_tau_s)) : T(0),
+                s.accel_tau_s > 0.0f ? from_real(one / real(s.accel_tau_s)) : T(0),
                 A::from_settings(s.startup_gain),
                 A::from_settings(s.startup_time_s),
-                ramp ? A::constant(static_cast<double>(s.startup_gain - s.beta) /
-                                   static_cast<double>(s.startup_time_s))
-                     : T(0),
+                ramp ? from_real(real(s.startup_gain - s.beta) / real(s.startup_time_s)) : T(0),
                 A::from_settings(s.zeta),
-                A::norm2_constant(dev * dev),
-                A::norm2_constant(mx * mx),
-                A::norm2_constant(acc * acc),
+                norm2_from_real(dev2),
+                norm2_from_real(mx2),
+                norm2_from_real(acc * acc),
                 A::from_settings(s.rest_time_s),
-                A::constant(1.0 / static_cast<double>(s.rest_lpf_tau_s)),
-                A::constant(1.0 / static_cast<double>(s.rest_bias_tau_s)),
-                A::norm2_constant(rj < 1.0 ? (1.0 - rj) * (1.0 - rj) : 0.0),
-                A::norm2_constant((1.0 + rj) * (1.0 + rj)),
-                A::constant(0.98 * static_cast<double>(s.gyro_range_dps) * deg),
+                from_real(one / real(s.rest_lpf_tau_s)),
+                from_real(one / real(s.rest_bias_tau_s)),
+                norm2_from_real(rj < one ? (one - rj) * (one - rj) : Real(0)),
+                norm2_from_real((one + rj) * (one + rj)),
+                from_real(static_cast<Real>(0.98) * real(s.gyro_range_dps) * deg),
                 A::from_settings(s.recovery_time_s),
                 s.init_from_accel,
                 s.rest_bias,
-                rj > 0.0};
+                rj > Real(0)};
     }
 
     /// The default settings' coefficients, computed at compile time (no run-time float for
@@ -77,8 +104,9 @@ template <class T> class Robust : public FilterBase<T> {
     Robust() : c_(default_coefficients) {}
     constexpr explicit Robust(const Coefficients& c) : c_(c) {}
 
-    /// Validates and applies settings; on error the filter keeps its previous settings.
-    SettingsError configure(const Settings& s) {
+    /// Validates and applies settings; on error the filter keeps its previous settings. Inline
+    /// so that constant settings fold (settings.hpp, validate()).
+    FUSION_INLINE SettingsError configure(const Settings& s) {
         const SettingsError e = validate(s);
         if (e == SettingsError::ok) {
             c_ = coefficients(s);

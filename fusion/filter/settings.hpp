@@ -4,6 +4,8 @@
 // each part measured on the BROAD trials and why the defaults are what they are.
 #include <cstdint>
 
+#include "fusion/fixed/inline.hpp"
+
 namespace fusion::filter {
 
 enum class SettingsError : std::uint8_t {
@@ -85,7 +87,10 @@ constexpr bool is_off(float v) {
     return v >= 0.0f && v <= 0.0f;
 }
 
-constexpr SettingsError validate(const ClassicSettings& s) {
+// validate() and the filters' configure() are forced inline: a caller whose settings are constants
+// but for one field (the board's `beta` command: defaults plus a new beta) keeps only the checks
+// and conversions of that field, about 700 bytes less on the Cortex-M4F image than a call.
+FUSION_INLINE constexpr SettingsError validate(const ClassicSettings& s) {
     if (!in_range(s.beta, 0.0f, 10.0f)) {
         return SettingsError::beta_out_of_range;
     }
@@ -95,7 +100,7 @@ constexpr SettingsError validate(const ClassicSettings& s) {
     return SettingsError::ok;
 }
 
-constexpr SettingsError validate(const RobustSettings& s) {
+FUSION_INLINE constexpr SettingsError validate(const RobustSettings& s) {
     const SettingsError base = validate(ClassicSettings{s.beta, s.init_from_accel, s.max_dt_s});
     if (base != SettingsError::ok) {
         return base;
