@@ -10,7 +10,8 @@
 // - inv_norm(n2, k): k / sqrt(n2) as InvNorm (a gain k > 0 folded into the normalisation);
 //   apply(c, r): one component scaled by an InvNorm.
 // - bound<B>(v): fixed: saturate to B bits (explicit input saturation); float: v.
-// - dot2 / dot3: a b + c d (+ e f); fixed point rounds once. half(v): v / 2 (fixed: a rounded
+// - mul, dot2 / dot3: a b, a b + c d (+ e f); fixed point rounds once (operand bound below).
+// half(v): v / 2 (fixed: a rounded
 //   shift instead of a multiply).
 // - norm2_constant(v): a squared-norm threshold in Norm2 units.
 // - normalize3: scale to unit length; false (values unchanged) for the zero vector.
@@ -54,6 +55,7 @@ template <> struct Arith<float> {
     /// Input bounding for fixed point; float keeps its values (its guard rejects instead).
     template <int B> static FUSION_INLINE float bound(float v) { return v; }
     static constexpr bool bounds_inputs = false;
+    static FUSION_INLINE float mul(float a, float b) { return a * b; }
     static FUSION_INLINE float half(float v) { return v * 0.5f; }
     static FUSION_INLINE float dot2(float a, float b, float c, float d) { return a * b + c * d; }
     static FUSION_INLINE float dot3(float a, float b, float c, float d, float e, float f) {
@@ -77,13 +79,14 @@ template <> struct Arith<float> {
 
 template <int F> struct Arith<fixed::Q<F>> {
     using Q = fixed::Q<F>;
+    static_assert(F % 2 == 0, "the ARMv6-M dot products split at F / 2 bits");
     using Norm2 = std::uint64_t; ///< sum of raw^2 = |v|^2 * 2^(2F), exact
     static constexpr Q constant(double v) { return Q::from_double(v); }
     /// Settings are floats in natural units; this conversion is for constexpr settings (or host).
     static constexpr Q from_settings(float v) { return Q::from_double(static_cast<double>(v)); }
 
     static FUSION_INLINE std::uint64_t square(Q v) {
-        return static_cast<std::uint64_t>(fixed::detail::smul64(v.raw(), v.raw())); // <= 2^62
+        return fixed::detail::square64(v.raw()); // <= 2^62
     }
     static FUSION_INLINE std::uint64_t sq3(Q x, Q y, Q z) {
         return square(x) + square(y) + square(z);
@@ -98,17 +101,45 @@ template <int F> struct Arith<fixed::Q<F>> {
     static constexpr bool bounds_inputs = true;
     /// v / 2 rounded to nearest (half up): one add and one shift.
     static FUSION_INLINE Q half(Q v) { return Q::from_raw((v.raw() >> 1) + (v.raw() & 1)); }
-    /// a b + c d with one rounding (int64 accumulation: smull + smlal on the M3).
+    /// a b, and a b + c d (+ e f) with one rounding. The callers (gradient.hpp, classic.hpp)
+    /// keep the operands' magnitudes' sum below 2^(31 - F) - 0.1 (for Q7.24: below 127.9; the
+    /// largest is 63 in the prediction), so on ARMv6-M the 32-bit split products of
+    /// fixed::detail::SplitDot give the same result as the int64 accumulation (smull + smlal on
+    /// ARMv7-M) used elsewhere.
+    static FUSION_INLINE Q mul(Q a, Q b) {
+#if defined(__ARM_ARCH_6M__) || defined(FUSION_FIXED_PORTABLE_MUL)
+        fixed::detail::SplitDot<F / 2> s;
+        s.add(a.raw(), b.raw());
+        return Q::from_raw(s.result());
+#else
+        return a * b;
+#endif
+    }
     static FUSION_INLINE Q dot2(Q a, Q b, Q c, Q d) {
+#if defined(__ARM_ARCH_6M__) || defined(FUSION_FIXED_PORTABLE_MUL)
+        fixed::detail::SplitDot<F / 2> s;
+        s.add(a.raw(), b.raw());
+        s.add(c.raw(), d.raw());
+        return Q::from_raw(s.result());
+#else
         const std::int64_t p =
             fixed::detail::smul64(a.raw(), b.raw()) + fixed::detail::smul64(c.raw(), d.raw());
         return Q::from_raw(static_cast<std::int32_t>(fixed::detail::round_shift(p, F)));
+#endif
     }
     static FUSION_INLINE Q dot3(Q a, Q b, Q c, Q d, Q e, Q f) {
+#if defined(__ARM_ARCH_6M__) || defined(FUSION_FIXED_PORTABLE_MUL)
+        fixed::detail::SplitDot<F / 2> s;
+        s.add(a.raw(), b.raw());
+        s.add(c.raw(), d.raw());
+        s.add(e.raw(), f.raw());
+        return Q::from_raw(s.result());
+#else
         const std::int64_t p = fixed::detail::smul64(a.raw(), b.raw()) +
                                fixed::detail::smul64(c.raw(), d.raw()) +
                                fixed::detail::smul64(e.raw(), f.raw());
         return Q::from_raw(static_cast<std::int32_t>(fixed::detail::round_shift(p, F)));
+#endif
     }
     /// A squared-norm threshold (value v, e.g. (2 deg/s)^2 in rad^2/s^2) in Norm2 units.
     static constexpr std::uint64_t norm2_constant(double v) {
@@ -121,10 +152,18 @@ template <int F> struct Arith<fixed::Q<F>> {
     /// Largest dt accepted: keeps w dt / 2 <= 20 for the bounded gyro (headroom, classic.hpp).
     static constexpr float dt_limit = 0.5f;
     /// Fixed point has no NaN or infinity and saturates: every value is usable.
-    static FUSION_INLINE bool below(std::uint64_t, float) { return true; }
-    static FUSION_INLINE bool positive(std::uint64_t n2) { return n2 != 0; }
-    static FUSION_INLINE bool usable(std::uint64_t n2) { return n2 != 0; }
-    static FUSION_INLINE bool nonzero(std::uint64_t n2) { return n2 != 0; }
+    static FUSION_INLINE bool below(std::uint64_t, float) {
+        return true;
+    }
+    static FUSION_INLINE bool positive(std::uint64_t n2) {
+        return n2 != 0;
+    }
+    static FUSION_INLINE bool usable(std::uint64_t n2) {
+        return n2 != 0;
+    }
+    static FUSION_INLINE bool nonzero(std::uint64_t n2) {
+        return n2 != 0;
+    }
 
     /// 1 / |v| for apply(): the component pre-shift `pre` and the mantissa r, such that
     /// c / |v| in Q<F> = (c 2^pre) r / 2^(61 - F). With 1/sqrt(n2) = r 2^(h - 62) (inv_sqrt_u64)
@@ -135,19 +174,35 @@ template <int F> struct Arith<fixed::Q<F>> {
         std::uint32_t r;
         int pre;
     };
-    /// inv_norm with a gain 0 < k < 1 folded into the mantissa: r k / 2^F. For a step gain
-    /// beta dt ~ 1e-4 that keeps ~18 bits, far more than the ~2^11-LSB results need.
-    using InvNormScaled = InvNorm;
     static FUSION_INLINE InvNorm inv_norm(std::uint64_t n2) {
         const fixed::Rsqrt r = fixed::inv_sqrt_u64(n2);
         return r.h >= 1 ? InvNorm{r.r, r.h - 1} : InvNorm{r.r >> 1, 0};
     }
-    static FUSION_INLINE InvNorm inv_norm(std::uint64_t n2, Q k) {
-        const InvNorm n = inv_norm(n2);
-        constexpr std::int32_t below_one = (std::int32_t{1} << F) - 1; // saturate k below 1
-        const std::uint32_t kr = static_cast<std::uint32_t>(
-            k.raw() < 0 ? 0 : (k.raw() > below_one ? below_one : k.raw()));
-        return {static_cast<std::uint32_t>(fixed::detail::umul64(n.r, kr) >> F), n.pre};
+    /// inv_norm with a gain k (the step length gain dt of a normalised gradient step): apply()
+    /// then gives k c / |v| as k times the unit component u, formed in Q15 from the top 16 bits
+    /// of c 2^pre and of r in one 32-bit product; k u is two 32-bit products with k split into
+    /// 16-bit halves (once per step). Both roundings are to nearest (a floor here biased the
+    /// step and let two runs drift apart in heading). Error <= 2^-13 of the step length plus
+    /// 1 LSB (tested): a step of beta dt ~ 3e-4 is 5,500 LSB, so below 1.7 LSB; at a start-up
+    /// gain of 2 and dt = 0.01 s ~25 LSB (1.5e-6). Three multiplies instead of a 64-bit
+    /// product (ARMv6-M has no long multiply: 30 instructions less per component there).
+    /// Ranges: |k| <= 5 (gain <= 10, dt <= 0.5 s) so kh < 2^11; |u| <= 2^15; kl u < 2^31.
+    struct InvNormScaled {
+        InvNorm n;
+        std::int32_t kh, kl; ///< k = kh 2^16 + kl, kl in [0, 2^16)
+    };
+    static FUSION_INLINE InvNormScaled inv_norm(std::uint64_t n2, Q k) {
+        return {inv_norm(n2), k.raw() >> 16,
+                static_cast<std::int32_t>(static_cast<std::uint32_t>(k.raw()) & 0xFFFFu)};
+    }
+    static FUSION_INLINE Q apply(Q c, InvNormScaled s) {
+        static_assert(F >= 15 && F <= 29, "apply: k u / 2^15 is formed in Q(F)");
+        const std::int32_t cp =
+            static_cast<std::int32_t>(static_cast<std::uint32_t>(c.raw()) << s.n.pre);
+        // c / |v| = cp r / 2^61: (cp / 2^16) (r / 2^15) is u in Q30 (< 2^31), u in Q15 rounded
+        const std::int32_t u =
+            ((cp >> 16) * static_cast<std::int32_t>(s.n.r >> 15) + (1 << 14)) >> 15;
+        return Q::from_raw(s.kh * u * 2 + ((s.kl * u + (1 << 14)) >> 15)); // k u / 2^15, rounded
     }
     static FUSION_INLINE Q apply(Q c, InvNorm inv) {
         constexpr int shift = 61 - F;

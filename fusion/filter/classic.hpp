@@ -78,7 +78,7 @@ template <class T> class Classic : public FilterBase<T> {
             const typename A::InvNorm r = A::inv_norm(a2);
             const Quaternion<T> s =
                 madgwick_gradient(this->q_, A::apply(a.x, r), A::apply(a.y, r), A::apply(a.z, r));
-            if (madgwick_correct<T, A>(p, s, c_.beta * dt_s)) {
+            if (madgwick_correct<T, A>(p, s, A::mul(c_.beta, dt_s))) {
                 result = UpdateResult::corrected;
             }
         }

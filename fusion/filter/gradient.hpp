@@ -40,7 +40,7 @@ FUSION_INLINE constexpr Quaternion<T> madgwick_gradient(const Quaternion<T>& q, 
 template <class T, class A = Arith<T>>
 FUSION_INLINE constexpr Quaternion<T> madgwick_predict(const Quaternion<T>& p, T wx, T wy, T wz,
                                                        T half_dt) {
-    const T hx = wx * half_dt, hy = wy * half_dt, hz = wz * half_dt;
+    const T hx = A::mul(wx, half_dt), hy = A::mul(wy, half_dt), hz = A::mul(wz, half_dt);
     const T nhx = -hx, nhy = -hy, nhz = -hz;
     return {p.w - A::dot3(p.x, hx, p.y, hy, p.z, hz), p.x + A::dot3(p.w, hx, p.y, hz, p.z, nhy),
             p.y + A::dot3(p.w, hy, p.x, nhz, p.z, hx), p.z + A::dot3(p.w, hz, p.x, hy, p.y, nhx)};

@@ -158,7 +158,7 @@ template <class T> class Robust : public FilterBase<T> {
             const typename A::InvNorm r = A::inv_norm(r2);
             const Quaternion<T> s = madgwick_gradient(this->q_, A::apply(ref_.x, r),
                                                       A::apply(ref_.y, r), A::apply(ref_.z, r));
-            if (madgwick_correct<T, A>(p, s, gain * dt_s)) {
+            if (madgwick_correct<T, A>(p, s, A::mul(gain, dt_s))) {
                 result = UpdateResult::corrected;
                 if (c_.zeta > T(0)) {
                     zeta_step(s, dt_s);

@@ -1,13 +1,15 @@
 #pragma once
 // Integer inverse square root, no float: 1/sqrt(N) for an unsigned 64-bit N, as a mantissa r in
 // Q1.30 (r in [1, 2]) and a half-exponent h such that 1/sqrt(N) = r * 2^(h - 62).
-// Method: normalise N by an even left shift e = 2h into M = N * 2^e in [2^62, 2^64), so
-// m = M / 2^64 lies in [1/4, 1); interpolate linearly in a 97-entry table of 1/sqrt(m) (interval
-// 1/128; curvature error <= (1/128)^2 / 8 * max f''/f = 9e-5, one 16 x 16-bit multiply), then
-// one Newton-Raphson step r <- r (3 - m r^2) / 2 (quadratic: 9e-5 -> 1.2e-8; Newton for 1/sqrt,
-// e.g. Hacker's Delight 2nd ed. section 11-1). Error bound tested in
-// tests/fusion/filter/test_fixed.cpp.
-// Only shifts, adds and 64-bit multiplies: no divide, no float, no pointer punning.
+// Method: normalise N by an even left shift e = 2h into [2^62, 2^64) and keep the top 32 bits,
+// m = top / 2^32 in [1/4, 1); interpolate linearly in a 193-entry table of 1/sqrt(m) (interval
+// 1/256; curvature error <= (1/256)^2 / 8 * max f''/f = 2.3e-5, one 16 x 16-bit multiply), round
+// that to 16 bits (r0, error <= 1.5e-5 more), then one Newton-Raphson step in the form
+// r = r0 (1 + d / 2), d = 1 - m r0^2 (quadratic: 3.8e-5 -> 1.5 * 3.8e-5^2 = 2.2e-9; Newton for
+// 1/sqrt, e.g. Hacker's Delight 2nd ed. section 11-1). With a 16-bit r0, r0^2 is exact in 32
+// bits and r0 d is a 32-bit product, so the step costs one 32 x 32 -> 64 product (m r0^2): cheap
+// on ARMv6-M, which has no long multiply. Error bound tested in tests/fusion/filter/test_fixed.cpp.
+// Only shifts, adds and integer multiplies: no divide, no float, no pointer punning.
 #include <cstddef>
 #include <cstdint>
 
@@ -38,33 +40,53 @@ constexpr std::uint64_t isqrt64(std::uint64_t v) {
 }
 
 struct RsqrtTable {
-    std::uint32_t r[97];
+    std::uint32_t r[193];
 };
 
-/// Entry i is 2^30 / sqrt(m) at the interval start m = (i + 32) / 128, i = 0..96 (m in [1/4, 1]).
+/// Entry i is 2^30 / sqrt(m) at the interval start m = (i + 64) / 256, i = 0..192 (m in [1/4, 1]).
 constexpr RsqrtTable make_rsqrt_table() {
     RsqrtTable t{};
-    for (int i = 0; i < 96; ++i) {
-        const std::uint64_t m32 = static_cast<std::uint64_t>(i + 32) << 25; // m * 2^32
+    for (int i = 0; i < 192; ++i) {
+        const std::uint64_t m32 = static_cast<std::uint64_t>(i + 64) << 24; // m * 2^32
         // 2^30 / sqrt(m32 / 2^32) = 2^62 / sqrt(m32 * 2^32)
         t.r[i] = static_cast<std::uint32_t>((std::uint64_t{1} << 62) / isqrt64(m32 << 32));
     }
-    t.r[96] = std::uint32_t{1} << 30; // m = 1
+    t.r[192] = std::uint32_t{1} << 30; // m = 1
     return t;
 }
 
 inline constexpr RsqrtTable rsqrt_table = make_rsqrt_table();
 
-FUSION_INLINE constexpr int leading_zeros64(std::uint64_t v) {
+/// The top 32 bits of n << e, e = the even shift that brings n (> 0) into [2^62, 2^64), from
+/// 32-bit words (ARMv6-M has no 64-bit shift or count-leading-zeros instruction).
+struct Normalised {
+    std::uint32_t top; ///< in [2^30, 2^32)
+    int e;
+};
+/// v << z for the largest even z that keeps v (> 0) below 2^32: the top two bits become
+/// non-zero (one CLZ on ARMv7-M; __clzsi2, a table-based 16-instruction routine, on ARMv6-M).
+FUSION_INLINE constexpr std::uint32_t shift_even(std::uint32_t v, int& z) {
 #if defined(__GNUC__)
-    return v == 0 ? 64 : __builtin_clzll(v);
+    z = __builtin_clz(v) & ~1;
 #else
-    int n = 0;
-    for (std::uint64_t bit = std::uint64_t{1} << 63; bit != 0 && (v & bit) == 0; bit >>= 1) {
-        ++n;
+    z = 0;
+    while (v < (std::uint32_t{1} << (30 - z))) {
+        z += 2;
     }
-    return n;
 #endif
+    return v << z;
+}
+
+FUSION_INLINE constexpr Normalised normalise_even(std::uint64_t n) {
+    const std::uint32_t hi = static_cast<std::uint32_t>(n >> 32),
+                        lo = static_cast<std::uint32_t>(n);
+    int z = 0;
+    if (hi == 0) {
+        const std::uint32_t top = shift_even(lo, z);
+        return {top, 32 + z};
+    }
+    const std::uint32_t top = shift_even(hi, z);
+    return {z == 0 ? top : top | (lo >> (32 - z)), z};
 }
 
 } // namespace detail
@@ -75,27 +97,27 @@ struct Rsqrt {
 };
 
 /// 1/sqrt(n) for n >= 1 (n == 0 gives {0, 0}: the caller must treat zero itself).
-/// Newton in 32-bit words where the ranges allow (one umull per product on ARMv7-M):
-/// r <= 2^30 / sqrt(m) <= 2^31 (Newton for 1/sqrt approaches from below after the first step),
-/// r^2 / 2^31 <= 2^31, m r^2 in Q30 ~ 2^30, 3 - m r^2 < 2^32.
+/// Ranges: r0 in [2^15, 2^16) (Q15; 2^16 at m = 1/4 is lowered by one), r0^2 < 2^32 (Q30);
+/// m r0^2 = hi32(top r0^2) in Q30 is 2^30 (1 + O(1e-4)), so d in Q28 is below 2^15 and
+/// r0 d < 2^31.
 FUSION_INLINE constexpr Rsqrt inv_sqrt_u64(std::uint64_t n) {
     if (n == 0) {
         return {0, 0};
     }
-    const int e = detail::leading_zeros64(n) & ~1;
-    const std::uint64_t m = n << e;                                           // [2^62, 2^64)
-    const std::uint32_t m31 = static_cast<std::uint32_t>(m >> 33);            // m in Q0.31
-    const std::size_t i = static_cast<std::size_t>(m >> 57) - 32;             // top 7 bits: 32..127
-    const std::uint32_t frac = static_cast<std::uint32_t>(m >> 41) & 0xFFFFu; // next 16 bits
-    const std::uint32_t r0 = detail::rsqrt_table.r[i];
-    const std::uint32_t d = (r0 - detail::rsqrt_table.r[i + 1]) >> 10; // < 2^15
-    std::uint32_t r = r0 - ((d * frac) >> 6);                          // d frac < 2^31
-    const std::uint32_t r2 = static_cast<std::uint32_t>(detail::umul64(r, r) >> 31);     // Q29
-    const std::uint32_t mr2 = static_cast<std::uint32_t>(detail::umul64(m31, r2) >> 30); // Q30
-    const std::uint32_t t = (std::uint32_t{3} << 30) - mr2;
-    r = static_cast<std::uint32_t>(detail::umul64(r, t) >> 31);
+    const detail::Normalised nm = detail::normalise_even(n);
+    const std::size_t i = static_cast<std::size_t>(nm.top >> 24) - 64; // top 8 bits: 64..255
+    const std::uint32_t frac = (nm.top >> 8) & 0xFFFFu;                // next 16 bits
+    const std::uint32_t t0 = detail::rsqrt_table.r[i];
+    const std::uint32_t dt = (t0 - detail::rsqrt_table.r[i + 1]) >> 10; // < 2^14
+    const std::uint32_t r30 = t0 - ((dt * frac) >> 6);                  // Q30, dt frac < 2^30
+    std::uint32_t r0 = (r30 + (1u << 14)) >> 15;                        // Q15, rounded
+    r0 -= r0 >> 16;                                                     // 2^16 -> 2^16 - 1
+    const std::uint32_t mr2 = static_cast<std::uint32_t>(detail::umul64(nm.top, r0 * r0) >> 32);
+    const std::int32_t d28 = static_cast<std::int32_t>((1u << 30) - mr2) >> 2; // 1 - m r0^2
+    const std::int32_t step = (static_cast<std::int32_t>(r0) * d28) >> 14;     // r0 d / 2, Q30
+    std::uint32_t r = (r0 << 15) + static_cast<std::uint32_t>(step);
     r -= r >> 31; // exact powers of 4 give 2^31: keep r < 2^31 (callers use it as an int32)
-    return {r, e / 2};
+    return {r, nm.e / 2};
 }
 
 } // namespace fusion::fixed

@@ -73,15 +73,9 @@ endfunction()
 # Runs a benchmark image under `qemu -icount shift=10`, prints every variant's instructions per
 # update and code size, and fails when a budgeted variant is missing or, with
 # FIRMWARE_ENFORCE_BUDGETS, when a mean exceeds its budget (the counts are deterministic).
-# Enforced on the Cortex-M4F and Cortex-M3 builds, whose budgets are met; the ARMv6-M budgets
-# are not met yet (docs/performance.md), so that build reports without failing.
-if(ARM_CORE STREQUAL "cortex-m0")
-    set(enforce_default OFF)
-else()
-    set(enforce_default ON)
-endif()
-option(FIRMWARE_ENFORCE_BUDGETS "Fail qemu.instruction_counts when a budget is exceeded"
-       ${enforce_default})
+# Enforced on every core (Cortex-M4F, M3 and the ARMv6-M build); -DFIRMWARE_ENFORCE_BUDGETS=OFF
+# reports without failing, e.g. while an optimisation is in progress.
+option(FIRMWARE_ENFORCE_BUDGETS "Fail qemu.instruction_counts when a budget is exceeded" ON)
 function(add_instruction_count_test name)
     cmake_parse_arguments(ARG "" "IMAGE;MACHINE" "BUDGETS" ${ARGN})
     list(JOIN ARG_BUDGETS "@@" budgets)

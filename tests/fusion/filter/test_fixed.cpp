@@ -43,7 +43,8 @@ TEST(FixedMul, ArmV6MPartialProductsEqualTheFullProduct) {
     const unsigned seed = 5u;
     SCOPED_TRACE("seed " + std::to_string(seed));
     std::mt19937 rng(seed);
-    const std::int32_t edge[] = {0, 1, -1, INT32_MAX, INT32_MIN + 1, 65535, 65536, -65536, 1 << 30};
+    const std::int32_t edge[] = {0,     1,     -1,     INT32_MAX, INT32_MIN + 1, INT32_MIN,
+                                 65535, 65536, -65536, -65535,    1 << 30,       -(1 << 15)};
     for (std::int32_t a : edge) {
         for (std::int32_t b : edge) {
             ASSERT_EQ(smul32x32_parts(a, b), static_cast<std::int64_t>(a) * b) << a << " * " << b;
@@ -58,7 +59,75 @@ TEST(FixedMul, ArmV6MPartialProductsEqualTheFullProduct) {
     }
 }
 
-TEST(FixedInvSqrt, RelativeErrorBelowTwoTimesTenToTheMinusEightOverTheWholeRange) {
+TEST(FixedMul, SquaresFromThreePartialProductsAreExactForEveryInt32) {
+    using fusion::fixed::detail::square32_parts;
+    for (std::int32_t v : {0, 1, -1, INT32_MAX, INT32_MIN, INT32_MIN + 1, 65535, -65536, 46341}) {
+        ASSERT_EQ(square32_parts(v), static_cast<std::uint64_t>(static_cast<std::int64_t>(v) * v))
+            << v;
+    }
+    const unsigned seed = 6u;
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    std::mt19937 rng(seed);
+    for (int i = 0; i < 200000; ++i) {
+        const auto v = static_cast<std::int32_t>(rng());
+        ASSERT_EQ(square32_parts(v), static_cast<std::uint64_t>(static_cast<std::int64_t>(v) * v))
+            << v;
+    }
+}
+
+// The ARMv6-M dot products (fusion/fixed/mul.hpp SplitDot) against the int64 accumulation, for
+// operands whose magnitudes add up to just below the stated limit (127.9 for Q7.24), and the
+// limit itself: beyond it the 32-bit middle sum may overflow (shown, so the bound is real).
+TEST(FixedMul, SplitDotEqualsTheInt64SumWithinItsOperandBound) {
+    using fusion::fixed::detail::round_shift;
+    using fusion::fixed::detail::SplitDot;
+    const unsigned seed = 7u;
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    std::mt19937 rng(seed);
+    const double limit = 127.9 * 16777216.0; // raw
+    for (int i = 0; i < 300000; ++i) {
+        const int n = 1 + static_cast<int>(rng() % 3U);
+        double w[6];
+        double total = 0.0;
+        for (int k = 0; k < 2 * n; ++k) {
+            w[k] = static_cast<double>(rng()) / 4294967296.0;
+            total += w[k];
+        }
+        SplitDot<12> s;
+        std::int64_t exact = 0;
+        std::int32_t ops[6];
+        for (int k = 0; k < 2 * n; ++k) {
+            const double mag = w[k] / total * limit * (static_cast<double>(rng() % 1000U) / 999.0);
+            ops[k] = static_cast<std::int32_t>(rng() & 1U ? mag : -mag);
+        }
+        for (int k = 0; k < n; ++k) {
+            s.add(ops[2 * k], ops[2 * k + 1]);
+            exact += static_cast<std::int64_t>(ops[2 * k]) * ops[2 * k + 1];
+        }
+        const auto expected = static_cast<std::int32_t>(
+            static_cast<std::uint32_t>(static_cast<std::uint64_t>(round_shift(exact, 24))));
+        ASSERT_EQ(s.result(), expected) << "products " << n << " first " << ops[0];
+    }
+    // Rounding half up like round_shift: 1 LSB * 0.5 -> 1, -1 LSB * 0.5 -> 0.
+    SplitDot<12> half_up;
+    half_up.add(1, 1 << 23);
+    EXPECT_EQ(half_up.result(), 1);
+    SplitDot<12> half_down;
+    half_down.add(-1, 1 << 23);
+    EXPECT_EQ(half_down.result(), 0);
+    // Far beyond the bound (three products of 100 x 100): the middle sum wraps.
+    SplitDot<12> over;
+    std::int64_t exact = 0;
+    const std::int32_t big = 100 * 16777216 + 4095;
+    for (int k = 0; k < 3; ++k) {
+        over.add(big, big);
+        exact += static_cast<std::int64_t>(big) * big;
+    }
+    EXPECT_NE(over.result(), static_cast<std::int32_t>(static_cast<std::uint32_t>(
+                                 static_cast<std::uint64_t>(round_shift(exact, 24)))));
+}
+
+TEST(FixedInvSqrt, RelativeErrorBelowFiveTimesTenToTheMinusNineOverTheWholeRange) {
     const unsigned seed = 42u;
     SCOPED_TRACE("seed " + std::to_string(seed));
     std::mt19937_64 rng(seed);
@@ -79,7 +148,7 @@ TEST(FixedInvSqrt, RelativeErrorBelowTwoTimesTenToTheMinusEightOverTheWholeRange
         }
     }
     std::printf("integer inv_sqrt worst relative error: %.3g\n", worst);
-    EXPECT_LT(worst, 2e-8);
+    EXPECT_LT(worst, 5e-9); // 2.2e-9 from the Newton step, plus the roundings
     EXPECT_EQ(inv_sqrt_u64(0).r, 0u);
 }
 
@@ -95,6 +164,37 @@ TEST(FixedNormalize, SmallVectorsKeepFullPrecision) {
     EXPECT_NEAR(A::apply(Q24(1), rk).to_double(), 0.5e-4, 1e-7); // gain folded in
     Q24 zx{}, zy{}, zz{};
     EXPECT_FALSE(A::normalize3(zx, zy, zz));
+}
+
+// The gradient step k s / |s| (arith.hpp InvNormScaled): three 32-bit products, error at most
+// 2^-13 of the step length plus one LSB, for vectors of any size and the filters' gains.
+TEST(FixedNormalize, ScaledStepIsWithinTwoToTheMinusThirteenOfItsLength) {
+    using A = fusion::filter::Arith<Q24>;
+    const unsigned seed = 8u;
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> comp(-1.0, 1.0), mag_exp(-5.0, 1.5), k_exp(-5.0, 0.7);
+    double worst = 0.0;
+    for (int i = 0; i < 100000; ++i) {
+        const double mag = std::pow(10.0, mag_exp(rng)), k = std::pow(10.0, k_exp(rng));
+        const Q24 v[4] = {from_d<Q24>(comp(rng) * mag), from_d<Q24>(comp(rng) * mag),
+                          from_d<Q24>(comp(rng) * mag), from_d<Q24>(comp(rng) * mag)};
+        const std::uint64_t n2 = A::sq4(v[0], v[1], v[2], v[3]);
+        if (n2 == 0) {
+            continue;
+        }
+        const Q24 kq = from_d<Q24>(k);
+        const auto r = A::inv_norm(n2, kq);
+        const double norm = std::sqrt(static_cast<double>(n2)) / 16777216.0;
+        for (const Q24 c : v) {
+            const double exact = kq.to_double() * c.to_double() / norm;
+            const double err = std::fabs(A::apply(c, r).to_double() - exact);
+            worst = std::max(worst, (err - 1.0 / 16777216.0) / kq.to_double());
+        }
+    }
+    std::printf("scaled step: worst error beyond 1 LSB, relative to the step length: %.3g\n",
+                worst);
+    EXPECT_LT(worst, std::ldexp(1.0, -13)); // truncations of cp and r (2^-15 each), roundings
 }
 
 template <class FloatF, class FixedF> double max_fixed_float_angle_random(unsigned seed) {
