@@ -76,7 +76,31 @@ constexpr bool parse_euler(const Token& t, Command& c) {
 
 } // namespace detail
 
+namespace detail {
+/// The command words; `cal` and `div` have long forms. Matched case-insensitively.
+struct CommandWord {
+    const char* name;
+    CommandKind kind;
+};
+inline constexpr CommandWord kCommandWords[] = {
+    {"help", CommandKind::Help},        {"?", CommandKind::Help},
+    {"status", CommandKind::Status},    {"reset", CommandKind::Reset},
+    {"cal", CommandKind::Calibrate},    {"calibrate", CommandKind::Calibrate},
+    {"mode", CommandKind::SetMode},     {"rate", CommandKind::SetRateHz},
+    {"div", CommandKind::SetDivider},   {"divider", CommandKind::SetDivider},
+    {"filter", CommandKind::SetFilter}, {"beta", CommandKind::SetBeta},
+    {"euler", CommandKind::SetEuler},
+};
+
+/// Commands that take no argument.
+constexpr bool is_plain(CommandKind k) {
+    return k == CommandKind::Help || k == CommandKind::Status || k == CommandKind::Reset;
+}
+} // namespace detail
+
 /// Parses one complete line (no terminator; printable ASCII, spaces between words).
+/// Error precedence: more than three words, no word, an argument to a plain command, more than
+/// two words, an unknown word, a missing argument, then the argument's own error.
 constexpr hal::Result<Command, CommandError> parse_command_line(const char* line, std::size_t n) {
     detail::Token tokens[3] = {};
     std::size_t count = 0;
@@ -95,6 +119,9 @@ constexpr hal::Result<Command, CommandError> parse_command_line(const char* line
         }
         tokens[count++] = {line + start, i - start};
     }
+    if (count == 0U) {
+        return hal::Err{CommandError::UnknownCommand};
+    }
     Command c{CommandKind::Help,
               protocol::OutputMode::Text,
               FilterChoice::Classic,
@@ -103,55 +130,46 @@ constexpr hal::Result<Command, CommandError> parse_command_line(const char* line
               false,
               fusion::EulerSequence::ZYX,
               fusion::EulerConvention::intrinsic};
-    if (count == 0U) {
-        return hal::Err{CommandError::UnknownCommand};
+    bool known = false;
+    for (const detail::CommandWord& w : detail::kCommandWords) {
+        if (detail::token_is(tokens[0], w.name)) {
+            c.kind = w.kind;
+            known = true;
+            break;
+        }
     }
-    const detail::Token& word = tokens[0];
     const detail::Token& arg = tokens[1];
     const bool has_arg = count >= 2U;
-    // Commands without an argument.
-    const struct {
-        const char* name;
-        CommandKind kind;
-    } plain[] = {{"help", CommandKind::Help},
-                 {"?", CommandKind::Help},
-                 {"status", CommandKind::Status},
-                 {"reset", CommandKind::Reset}};
-    for (const auto& p : plain) {
-        if (detail::token_is(word, p.name)) {
-            if (has_arg) {
-                return hal::Err{CommandError::TooManyArguments};
-            }
-            c.kind = p.kind;
-            return c;
+    if (known && detail::is_plain(c.kind)) {
+        if (has_arg) {
+            return hal::Err{CommandError::TooManyArguments};
         }
+        return c;
     }
     if (count > 2U) {
         return hal::Err{CommandError::TooManyArguments};
     }
-    if (detail::token_is(word, "cal") || detail::token_is(word, "calibrate")) {
-        c.kind = CommandKind::Calibrate;
-        if (has_arg) {
-            const UintParse u = parse_uint(arg.text, arg.n, 1U, 1000000U);
-            if (!u.ok) {
-                return hal::Err{detail::number_error(u.error)};
-            }
-            c.count = u.value;
-        }
-        return c;
-    }
-    const bool takes_arg = detail::token_is(word, "mode") || detail::token_is(word, "rate") ||
-                           detail::token_is(word, "div") || detail::token_is(word, "divider") ||
-                           detail::token_is(word, "filter") || detail::token_is(word, "beta") ||
-                           detail::token_is(word, "euler");
-    if (!takes_arg) {
+    if (!known) {
         return hal::Err{CommandError::UnknownCommand};
     }
     if (!has_arg) {
+        if (c.kind == CommandKind::Calibrate) {
+            return c; // count 0: the default length
+        }
         return hal::Err{CommandError::MissingArgument};
     }
-    if (detail::token_is(word, "mode")) {
-        c.kind = CommandKind::SetMode;
+    switch (c.kind) {
+    case CommandKind::Calibrate:
+    case CommandKind::SetDivider: {
+        const bool cal = c.kind == CommandKind::Calibrate;
+        const UintParse u = parse_uint(arg.text, arg.n, 1U, cal ? 1000000U : 65535U);
+        if (!u.ok) {
+            return hal::Err{detail::number_error(u.error)};
+        }
+        c.count = u.value;
+        return c;
+    }
+    case CommandKind::SetMode:
         if (detail::token_is(arg, "text")) {
             c.mode = protocol::OutputMode::Text;
         } else if (detail::token_is(arg, "binary")) {
@@ -160,21 +178,15 @@ constexpr hal::Result<Command, CommandError> parse_command_line(const char* line
             return hal::Err{CommandError::UnknownMode};
         }
         return c;
-    }
-    if (detail::token_is(word, "filter")) {
-        c.kind = CommandKind::SetFilter;
-        const FilterChoice all[] = {FilterChoice::Classic, FilterChoice::Robust,
-                                    FilterChoice::ClassicFixed, FilterChoice::RobustFixed};
-        for (FilterChoice f : all) {
-            if (detail::token_is(arg, to_string(f))) {
-                c.filter = f;
+    case CommandKind::SetFilter:
+        for (int f = 0; f < 4; ++f) {
+            c.filter = static_cast<FilterChoice>(f);
+            if (detail::token_is(arg, to_string(c.filter))) {
                 return c;
             }
         }
         return hal::Err{CommandError::UnknownFilter};
-    }
-    if (detail::token_is(word, "euler")) {
-        c.kind = CommandKind::SetEuler;
+    case CommandKind::SetEuler:
         if (detail::token_is(arg, "off")) {
             return c;
         }
@@ -183,31 +195,15 @@ constexpr hal::Result<Command, CommandError> parse_command_line(const char* line
         }
         c.euler_enabled = true;
         return c;
+    default: break; // rate / beta: decimal numbers
     }
-    if (detail::token_is(word, "div") || detail::token_is(word, "divider")) {
-        c.kind = CommandKind::SetDivider;
-        const UintParse u = parse_uint(arg.text, arg.n, 1U, 65535U);
-        if (!u.ok) {
-            return hal::Err{detail::number_error(u.error)};
-        }
-        c.count = u.value;
-        return c;
-    }
-    // rate / beta: decimal numbers.
     const DecimalParse d = parse_decimal(arg.text, arg.n);
     if (!d.ok) {
         return hal::Err{detail::number_error(d.error)};
     }
     c.number = d.value;
-    if (detail::token_is(word, "rate")) {
-        c.kind = CommandKind::SetRateHz;
-        if (d.value.to_milli() <= 0) { // below 0.5 mHz rounds to 0: no usable rate
-            return hal::Err{CommandError::NumberOutOfRange};
-        }
-        return c;
-    }
-    c.kind = CommandKind::SetBeta;
-    if (d.value.mantissa < 0) {
+    // A rate below 0.5 mHz rounds to 0: no usable rate. A gain must not be negative.
+    if (c.kind == CommandKind::SetRateHz ? d.value.to_milli() <= 0 : d.value.mantissa < 0) {
         return hal::Err{CommandError::NumberOutOfRange};
     }
     return c;
