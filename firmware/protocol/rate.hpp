@@ -38,7 +38,7 @@ constexpr std::uint32_t max_frames_per_second(std::uint32_t baud, std::uint32_t 
 /// "Concrete Mathematics", 2nd ed., eq. 3.11), so each division has a 32-bit divisor.
 constexpr std::uint32_t min_divider(std::uint32_t period_us, std::uint32_t baud,
                                     std::uint32_t bytes_per_frame) {
-    const std::uint64_t need = std::uint64_t{kBitsPerUartByte * 1000000U} * bytes_per_frame;
+    const std::uint64_t need = std::uint64_t{kBitsPerUartByte} * 1000000U * bytes_per_frame;
     const std::uint64_t per_baud = ceil_div_u64_u32(need, baud == 0U ? 1U : baud);
     const std::uint64_t n = ceil_div_u64_u32(per_baud, period_us == 0U ? 1U : period_us);
     if (n > 0xFFFFFFFFU) {

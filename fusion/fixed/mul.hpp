@@ -56,7 +56,8 @@ FUSION_INLINE constexpr std::uint64_t square32_parts(std::int32_t v) {
     const std::uint32_t u =
         v < 0 ? 0u - static_cast<std::uint32_t>(v) : static_cast<std::uint32_t>(v);
     const std::uint32_t uh = u >> 16, ul = u & 0xFFFFu;
-    const std::uint64_t outer = (static_cast<std::uint64_t>(uh * uh) << 32) | (ul * ul);
+    const std::uint64_t outer =
+        (static_cast<std::uint64_t>(uh * uh) << 32) | static_cast<std::uint64_t>(ul * ul);
     return outer + (static_cast<std::uint64_t>(uh * ul) << 17);
 }
 
