@@ -64,6 +64,14 @@ template <> struct Arith<float> {
     static constexpr float norm2_constant(double v) { return static_cast<float>(v); }
     /// Largest dt the variant accepts (its headroom analysis assumes it).
     static constexpr float dt_limit = 100.0f;
+    /// (w, x, y, z) / sqrt(n2), n2 their usable squared norm.
+    static FUSION_INLINE void scale4(float& w, float& x, float& y, float& z, float n2) {
+        const float r = inv_norm(n2);
+        w *= r;
+        x *= r;
+        y *= r;
+        z *= r;
+    }
     static FUSION_INLINE bool normalize3(float& x, float& y, float& z) {
         const float n2 = sq3(x, y, z);
         if (!positive(n2)) {
@@ -211,6 +219,33 @@ template <int F> struct Arith<fixed::Q<F>> {
         const std::int64_t p =
             fixed::detail::smul64(cp, static_cast<std::int32_t>(inv.r)); // r < 2^31
         return Q::from_raw(static_cast<std::int32_t>(fixed::detail::round_shift(p, shift)));
+    }
+    /// (w, x, y, z) / sqrt(n2), n2 their squared norm (!= 0). For |v| in [1/64, 4) (half-exponent
+    /// h of inv_sqrt_u64 in [6, 13]; a quaternion after one step is within a few percent of 1)
+    /// 1/|v| is rounded to a Q value s (error <= 2^-25, so each result is off by <= 2^-25 |v| +
+    /// 1/2 LSB, and |q| by < 2e-7) and the components are single products with it: exact split
+    /// products on ARMv6-M (|c| + s < 64.1), where the general apply() costs a long product
+    /// each. Other sizes (never reached by a unit quaternion's step) take apply().
+    static FUSION_INLINE void scale4(Q& w, Q& x, Q& y, Q& z, std::uint64_t n2) {
+        const fixed::Rsqrt rs = fixed::inv_sqrt_u64(n2);
+        if (rs.h >= 6 && rs.h <= 13) {
+            // 1/|v| in Q<F> = r 2^(h - 62) 2^F 2^F = r 2^(h - 62 + 2F): F = 24 gives r >> (14 - h)
+            constexpr int base = 62 - 2 * F;
+            static_assert(base >= 14, "scale4: the shift below must stay positive");
+            const int shift = base - rs.h;
+            const Q sc = Q::from_raw(
+                static_cast<std::int32_t>((rs.r + (std::uint32_t{1} << (shift - 1))) >> shift));
+            w = mul(w, sc);
+            x = mul(x, sc);
+            y = mul(y, sc);
+            z = mul(z, sc);
+            return;
+        }
+        const InvNorm inv = rs.h >= 1 ? InvNorm{rs.r, rs.h - 1} : InvNorm{rs.r >> 1, 0};
+        w = apply(w, inv);
+        x = apply(x, inv);
+        y = apply(y, inv);
+        z = apply(z, inv);
     }
     static FUSION_INLINE bool normalize3(Q& x, Q& y, Q& z) {
         const std::uint64_t n2 = sq3(x, y, z);

@@ -69,8 +69,9 @@ FUSION_INLINE bool madgwick_normalize(Quaternion<T>& q, const Quaternion<T>& p) 
     if (!A::usable(n2)) {
         return false;
     }
-    const typename A::InvNorm r = A::inv_norm(n2);
-    q = {A::apply(p.w, r), A::apply(p.x, r), A::apply(p.y, r), A::apply(p.z, r)};
+    Quaternion<T> u = p;
+    A::scale4(u.w, u.x, u.y, u.z, n2);
+    q = u;
     return true;
 }
 
