@@ -197,6 +197,42 @@ TEST(FixedNormalize, ScaledStepIsWithinTwoToTheMinusThirteenOfItsLength) {
     EXPECT_LT(worst, std::ldexp(1.0, -13)); // truncations of cp and r (2^-15 each), roundings
 }
 
+// The final normalisation (arith.hpp scale4): both paths (|v| in [1/64, 4) through a rounded
+// Q24 1/|v|, other sizes through apply()) give a unit vector within 2e-7 and the direction.
+TEST(FixedNormalize, Scale4GivesAUnitQuaternionOnBothPaths) {
+    using A = fusion::filter::Arith<Q24>;
+    const unsigned seed = 9u;
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> comp(-1.0, 1.0), mag_exp(-2.5, 1.7);
+    double worst_norm = 0.0, worst_comp = 0.0;
+    for (int i = 0; i < 100000; ++i) {
+        const double mag = std::pow(10.0, mag_exp(rng)) / 2.0; // 0.0016 .. 25
+        Q24 v[4];
+        for (Q24& c : v) {
+            c = from_d<Q24>(comp(rng) * mag);
+        }
+        const std::uint64_t n2 = A::sq4(v[0], v[1], v[2], v[3]);
+        if (n2 == 0) {
+            continue;
+        }
+        const double norm = std::sqrt(static_cast<double>(n2)) / 16777216.0;
+        Q24 u[4] = {v[0], v[1], v[2], v[3]};
+        A::scale4(u[0], u[1], u[2], u[3], n2);
+        double n = 0.0;
+        for (int k = 0; k < 4; ++k) {
+            n += u[k].to_double() * u[k].to_double();
+            worst_comp =
+                std::max(worst_comp, std::fabs(u[k].to_double() - v[k].to_double() / norm));
+        }
+        worst_norm = std::max(worst_norm, std::fabs(std::sqrt(n) - 1.0));
+    }
+    std::printf("scale4: worst |norm - 1| %.3g, worst component error %.3g\n", worst_norm,
+                worst_comp);
+    EXPECT_LT(worst_norm, 2e-7);
+    EXPECT_LT(worst_comp, 2e-7);
+}
+
 template <class FloatF, class FixedF> double max_fixed_float_angle_random(unsigned seed) {
     std::mt19937 rng(seed);
     std::normal_distribution<double> gyro(0.0, 2.0), acc(0.0, 0.3);
