@@ -36,8 +36,9 @@ template <class T, class E> class [[nodiscard]] Result {
     };
 };
 
-/// Result of a call that yields no value: ok, or an error.
-template <class E> class [[nodiscard]] Status {
+/// Result of a call that yields no value: ok, or an error. Word-aligned, so that a copy (every
+/// HAL call returns one) is one load and store on the Cortex-M cores, not byte moves.
+template <class E> class [[nodiscard]] alignas(alignof(E) > 4 ? alignof(E) : 4) Status {
   public:
     constexpr Status() = default;
     constexpr Status(Err<E> err) : ok_{false}, error_{err.error} {} // NOLINT: implicit by design

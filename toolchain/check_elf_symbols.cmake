@@ -1,8 +1,10 @@
-# cmake -DNM=arm-none-eabi-nm -DELF=image.elf [-DFORBID_SOFT_FLOAT=ON] -P check_elf_symbols.cmake
+# cmake -DNM=arm-none-eabi-nm -DELF=image.elf [-DFORBID_SOFT_FLOAT=ON] [-DFORBID_SOFT_DOUBLE=ON]
+#       -P check_elf_symbols.cmake
 # Fails when the ELF (or object) defines or references a symbol firmware must not have: the heap
 # (malloc, free, operator new/delete), exceptions (__cxa_throw...), guarded statics
 # (__cxa_guard_*), printf-family formatting, and with FORBID_SOFT_FLOAT any soft-float routine
-# (__aeabi_f*/__aeabi_d*, libgcc's __addsf3 family).
+# (__aeabi_f*/__aeabi_d*, libgcc's __addsf3 family), with FORBID_SOFT_DOUBLE any double-precision
+# routine (on a single-precision FPU every double operation is a soft-float call).
 foreach(var NM ELF)
     if(NOT ${var})
         message(FATAL_ERROR "check_elf_symbols: ${var} not set")
@@ -37,6 +39,10 @@ foreach(line IN LISTS lines)
     if(FORBID_SOFT_FLOAT AND name MATCHES
        "^(__aeabi_[fd](add|sub|rsub|mul|div|cmp.*|2.*|neg)|__aeabi_[iul]*2[fd]|__(add|sub|mul|div|neg)[sd]f3|__(fix|float).*[sd]f.*|__extendsfdf2|__truncdfsf2|sqrtf?)$")
         list(APPEND found "${name} (soft-float)")
+    endif()
+    if(FORBID_SOFT_DOUBLE AND name MATCHES
+       "^(__aeabi_d(add|sub|rsub|mul|div|cmp.*|2.*|neg)|__aeabi_[iuf]*l?2d|__(add|sub|mul|div|neg)df3|__(fix|float).*df.*|__extendsfdf2|__truncdfsf2|__(eq|ne|lt|le|gt|ge|un)df2)$")
+        list(APPEND found "${name} (soft double)")
     endif()
 endforeach()
 

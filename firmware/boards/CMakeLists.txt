@@ -28,14 +28,15 @@ else()
 endif()
 message(STATUS "Firmware board: ${FIRMWARE_BOARD} (${ARM_CORE})")
 
-# Boards without an FPU run the fixed-point filter: their images must not link soft-float.
+# Boards without an FPU run the fixed-point filter: their images must not link soft-float. The
+# single-precision FPU boards must not link soft double (settings are converted in float).
 # Instruction budgets per update (issue figures; measured by qemu.instruction_counts).
-set(no_soft_float "")
 if(ARM_HAS_FPU)
+    set(soft_float_check NO_SOFT_DOUBLE)
     set(filter_definitions FIRMWARE_FILTER_FLOAT)
     set(instruction_budgets classic=132 robust=350)
 else()
-    set(no_soft_float NO_SOFT_FLOAT)
+    set(soft_float_check NO_SOFT_FLOAT)
     set(filter_definitions FIRMWARE_FILTER_FIXED)
     if(ARM_CORE STREQUAL "cortex-m0")
         set(instruction_budgets classic-fixed=1500 robust-fixed=3000)
@@ -59,7 +60,7 @@ if(board_qemu_machine)
 else()
     set(main_source ${app_dir}/board_main.cpp)
 endif()
-add_firmware_image(imu-fw LINKER_SCRIPT ${board_linker_script} ${no_soft_float}
+add_firmware_image(imu-fw LINKER_SCRIPT ${board_linker_script} ${soft_float_check}
     SOURCES ${main_source}
     LIBS board_support firmware_app)
 target_compile_definitions(imu-fw PRIVATE FIRMWARE_VERSION="${PROJECT_VERSION}"
@@ -70,7 +71,7 @@ if(board_qemu_machine)
     add_qemu_test(qemu.boot IMAGE imu-fw MACHINE ${board_qemu_machine} EXPECT_EXIT 0
         EXPECT_REGEX "board: qemu-" "core: Cortex-M" "clock: [0-9]+ Hz" "boot: PASS")
 
-    add_firmware_image(fault-probe LINKER_SCRIPT ${board_linker_script} ${no_soft_float}
+    add_firmware_image(fault-probe LINKER_SCRIPT ${board_linker_script} ${soft_float_check}
         SOURCES ${app_dir}/fault_probe_main.cpp
         LIBS board_support firmware_app)
     add_qemu_test(qemu.hardfault_reported IMAGE fault-probe MACHINE ${board_qemu_machine}
@@ -78,7 +79,7 @@ if(board_qemu_machine)
 
     # The whole stack over a register trace served by semihosting (imu-sim qemu, and the
     # bit-identity test against the host replay in tests/host_sim).
-    add_firmware_image(replay-fw LINKER_SCRIPT ${board_linker_script} ${no_soft_float}
+    add_firmware_image(replay-fw LINKER_SCRIPT ${board_linker_script} ${soft_float_check}
         SOURCES ${app_dir}/replay_main.cpp
         LIBS board_support firmware_app)
     target_compile_definitions(replay-fw PRIVATE ${filter_definitions})
@@ -102,9 +103,16 @@ else()
     add_flash_targets(IMAGE imu-fw OPENOCD_TARGET ${board_openocd} ${dfu})
 endif()
 
-# The soft-float check must be able to fail: an object with float arithmetic, built for this
-# core, has to be rejected.
-if(NOT ARM_HAS_FPU)
+# The soft-float checks must be able to fail: an object with float arithmetic (no FPU) or
+# double arithmetic (single-precision FPU), built for this core, has to be rejected.
+if(ARM_HAS_FPU)
+    add_library(softdouble_probe OBJECT ${PROJECT_SOURCE_DIR}/tests/tooling/softdouble_probe.cpp)
+    add_test(NAME tooling.soft_double_check_flags_double_code
+             COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DELF=$<TARGET_OBJECTS:softdouble_probe>
+                     -DFORBID_SOFT_DOUBLE=ON -P ${FIRMWARE_TOOLS_DIR}/check_elf_symbols.cmake)
+    set_tests_properties(tooling.soft_double_check_flags_double_code PROPERTIES
+        PASS_REGULAR_EXPRESSION "forbidden symbols: .*__aeabi_dmul \\(soft double\\)")
+else()
     add_library(softfloat_probe OBJECT ${PROJECT_SOURCE_DIR}/tests/tooling/softfloat_probe.cpp)
     add_test(NAME tooling.soft_float_check_flags_float_code
              COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DELF=$<TARGET_OBJECTS:softfloat_probe>

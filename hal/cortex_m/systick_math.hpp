@@ -15,11 +15,16 @@ constexpr bool systick_reload_fits(std::uint32_t core_clock_hz) {
     return core_clock_hz >= 1000U && systick_reload_1khz(core_clock_hz) <= 0x00FFFFFFU;
 }
 
-/// Microseconds from a millisecond count and the current down-counter value.
+/// Microseconds from a millisecond count and the current down-counter value (reload < 2^24).
+/// floor(elapsed 1000 / period) in 32-bit words, so no 64-bit division is linked
+/// (__udivmoddi4, ~700 B on the M4F): with h = 125 elapsed < 2^31, elapsed 1000 = 8 h and
+/// floor(8 h / p) = 8 floor(h / p) + floor(8 (h mod p) / p), where 8 (h mod p) < 2^27.
 constexpr std::uint64_t systick_micros(std::uint64_t milliseconds, std::uint32_t value,
                                        std::uint32_t reload) {
-    const std::uint64_t elapsed_ticks = reload - value; // 0 .. reload
-    return milliseconds * 1000U + (elapsed_ticks * 1000U) / (std::uint64_t{reload} + 1U);
+    const std::uint32_t elapsed_ticks = reload - value; // 0 .. reload
+    const std::uint32_t period = reload + 1U;
+    const std::uint32_t h = elapsed_ticks * 125U;
+    return milliseconds * 1000U + 8U * (h / period) + (8U * (h % period)) / period;
 }
 
 } // namespace hal::cortex_m

@@ -5,9 +5,9 @@ include_guard(GLOBAL)
 
 set(FIRMWARE_TOOLS_DIR ${CMAKE_CURRENT_LIST_DIR}/..)
 
-# add_firmware_image(NAME LINKER_SCRIPT file SOURCES ... LIBS ... [NO_SOFT_FLOAT])
+# add_firmware_image(NAME LINKER_SCRIPT file SOURCES ... LIBS ... [NO_SOFT_FLOAT | NO_SOFT_DOUBLE])
 function(add_firmware_image name)
-    cmake_parse_arguments(ARG "NO_SOFT_FLOAT" "LINKER_SCRIPT" "SOURCES;LIBS" ${ARGN})
+    cmake_parse_arguments(ARG "NO_SOFT_FLOAT;NO_SOFT_DOUBLE" "LINKER_SCRIPT" "SOURCES;LIBS" ${ARGN})
     add_executable(${name} ${ARG_SOURCES})
     target_link_libraries(${name} PRIVATE ${ARG_LIBS} project_warnings)
     get_filename_component(script_dir ${ARG_LINKER_SCRIPT} DIRECTORY)
@@ -24,10 +24,12 @@ function(add_firmware_image name)
         VERBATIM)
 
     # Firmware must not link the heap, exceptions, guarded statics or printf (or, where asked,
-    # any soft-float routine): a test of the ELF's symbols.
+    # any soft-float routine, or on a single-precision FPU any double routine): a test of the
+    # ELF's symbols.
     add_test(NAME ${name}.symbols
              COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DELF=$<TARGET_FILE:${name}>
                      -DFORBID_SOFT_FLOAT=${ARG_NO_SOFT_FLOAT}
+                     -DFORBID_SOFT_DOUBLE=${ARG_NO_SOFT_DOUBLE}
                      -P ${FIRMWARE_TOOLS_DIR}/check_elf_symbols.cmake)
     set_tests_properties(${name}.symbols PROPERTIES LABELS "firmware;symbols")
 endfunction()

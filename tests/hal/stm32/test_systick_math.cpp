@@ -32,4 +32,20 @@ TEST(SysTickMath, IsMonotonicWithinAMillisecond) {
     EXPECT_LT(last, systick_micros(4, reload, reload) + 1);
 }
 
+// The 32-bit form against the plain 64-bit formula, at the boards' clocks and the largest
+// 24-bit reload, for every counter value (the largest reload: every 7th).
+TEST(SysTickMath, ThirtyTwoBitFormEqualsTheSixtyFourBitFormula) {
+    for (const std::uint32_t reload :
+         {systick_reload_1khz(8'000'000), systick_reload_1khz(24'000'000),
+          systick_reload_1khz(72'000'000), systick_reload_1khz(100'000'000),
+          systick_reload_1khz(168'000'000), std::uint32_t{0x00FFFFFF}}) {
+        const std::uint32_t step = reload > 1'000'000U ? 7U : 1U;
+        for (std::uint32_t value = 0; value <= reload; value += step) {
+            const std::uint64_t expected =
+                7'000U + (std::uint64_t{reload - value} * 1000U) / (std::uint64_t{reload} + 1U);
+            ASSERT_EQ(systick_micros(7, value, reload), expected) << reload << " " << value;
+        }
+    }
+}
+
 } // namespace
