@@ -1,6 +1,7 @@
 #pragma once
 // The Hamilton product behind Quaternion::operator* (fusion/quaternion.hpp): the portable scalar
-// reference, and on x86 hosts (SSE) a 4-lane kernel for float that gives bit-identical results.
+// reference, and on x86 hosts (SSE2) kernels for float (4 lanes) and double (2 x 2 lanes) that
+// give bit-identical results.
 //
 // Both paths compute, per component (Sola 2017 eq. 12, scalar first, a * b applies b first):
 //     w = (a.w b.w - a.x b.x) - (a.z b.z + a.y b.y)
@@ -19,22 +20,25 @@
 // needs every a and every b component once over the four products, so at most one product leaves
 // a in place, and that one (a * b.wwww) shares its w-lane term with the only one that could leave
 // b in place (a.wwww * b).
+// The double kernel computes the same lanes as two pairs, (w, x) and (y, z): 11 two-source shuffles
+// (shufpd/unpck), 8 multiplies, 6 adds, one XOR; Eigen's double kernel broadcasts each a component
+// instead (fewer shuffles), which needs a different association and so different bits.
 //
-// The kernel uses GCC/Clang generic vectors, not <xmmintrin.h>: single-source integer shuffles
-// compile to one pshufd each (no register copy, unlike shufps), loads and stores are one movups
+// The kernels use GCC/Clang generic vectors, not <xmmintrin.h>: single-source integer shuffles
+// compile to one pshufd each (no register copy, unlike shufps), loads and stores are movups
 // through memcpy (no cast, so -Wcast-align and strict aliasing stay clean). Define FUSION_NO_SIMD
 // to force the scalar path everywhere. The Arm targets (no SSE) only ever see the scalar path.
 
 #include <type_traits>
 
-#if defined(__SSE__) && defined(__has_builtin) && !defined(FUSION_NO_SIMD)
+#if defined(__SSE2__) && defined(__has_builtin) && !defined(FUSION_NO_SIMD)
 #if __has_builtin(__builtin_shufflevector) && __has_builtin(__builtin_bit_cast) &&                 \
     __has_builtin(__builtin_is_constant_evaluated)
 #define FUSION_SIMD_HAMILTON 1
 #endif
 #endif
 #ifndef FUSION_SIMD_HAMILTON
-/// 1 when Quaternion<float>::operator* uses the SSE kernel at run time (x86 host builds).
+/// 1 when Quaternion<float or double>::operator* uses the SSE2 kernels at run time (x86 hosts).
 #define FUSION_SIMD_HAMILTON 0
 #endif
 
@@ -54,6 +58,8 @@ namespace simd {
 
 typedef float F4 __attribute__((vector_size(16)));
 typedef unsigned int U4 __attribute__((vector_size(16)));
+typedef double D2 __attribute__((vector_size(16)));
+typedef unsigned long long U2 __attribute__((vector_size(16)));
 
 /// Lanes (v[i], v[j], v[k], v[l]); an integer shuffle so that it is one pshufd.
 template <int i, int j, int k, int l> inline F4 swizzle(F4 v) {
@@ -61,15 +67,17 @@ template <int i, int j, int k, int l> inline F4 swizzle(F4 v) {
     return __builtin_bit_cast(F4, __builtin_shufflevector(u, u, i, j, k, l));
 }
 
+/// Lanes (concat(p, q)[i], concat(p, q)[j]): one shufpd, unpcklpd or unpckhpd.
+template <int i, int j> inline D2 pick(D2 p, D2 q) {
+    return __builtin_shufflevector(p, q, i, j);
+}
+
 } // namespace simd
 
 /// hamilton_scalar(a, b) for a float quaternion laid out as 4 contiguous floats (w, x, y, z),
 /// computed in the 4 SSE lanes w, x, y, z = 0, 1, 2, 3. Bit-identical to hamilton_scalar (see the
 /// header comment for the NaN caveat).
-template <class Q> inline Q hamilton_simd(const Q& a, const Q& b) {
-    static_assert(std::is_same_v<decltype(a.w), float> && sizeof(Q) == sizeof(simd::F4) &&
-                      std::is_standard_layout_v<Q> && std::is_trivially_copyable_v<Q>,
-                  "hamilton_simd needs a struct of exactly four floats w, x, y, z");
+template <class Q> inline Q hamilton_simd_f32(const Q& a, const Q& b) {
     using simd::F4;
     using simd::swizzle;
     F4 va;
@@ -91,12 +99,66 @@ template <class Q> inline Q hamilton_simd(const Q& a, const Q& b) {
     return out;
 }
 
+/// The same for a double quaternion (4 contiguous doubles w, x, y, z), as the lane pairs (w, x)
+/// and (y, z).
+template <class Q> inline Q hamilton_simd_f64(const Q& a, const Q& b) {
+    using simd::D2;
+    using simd::pick;
+    // Four 16-byte loads (the halves of each argument's object representation) and two stores;
+    // a copy into a D2[2] instead makes GCC 12 go through the stack.
+    const auto* pa = reinterpret_cast<const unsigned char*>(&a);
+    const auto* pb = reinterpret_cast<const unsigned char*>(&b);
+    D2 a0, a1, b0, b1; // (w, x), (y, z)
+    __builtin_memcpy(&a0, pa, sizeof a0);
+    __builtin_memcpy(&a1, pa + sizeof a0, sizeof a1);
+    __builtin_memcpy(&b0, pb, sizeof b0);
+    __builtin_memcpy(&b1, pb + sizeof b0, sizeof b1);
+    const D2 bww = pick<0, 0>(b0, b0);
+    // (w, x): t1 - t2 = (a.w b.w - a.x b.x, a.x b.w - a.z b.y);
+    //         s1 + s2 = (a.z b.z + a.y b.y, a.y b.z + a.w b.x), negated in the w lane.
+    const D2 t_wx = a0 * bww - pick<1, 3>(a0, a1) * pick<1, 2>(b0, b1);
+    const D2 s_wx =
+        pick<1, 0>(a1, a1) * pick<1, 1>(b1, b1) + pick<0, 2>(a1, a0) * pick<0, 3>(b1, b0);
+    const simd::U2 w_sign = {0x8000000000000000ull, 0ull};
+    const D2 wx = t_wx + __builtin_bit_cast(D2, __builtin_bit_cast(simd::U2, s_wx) ^ w_sign);
+    // (y, z): t1 - t2 = (a.y b.w - a.x b.z, a.z b.w - a.y b.x);
+    //         s1 + s2 = (a.z b.x + a.w b.y, a.x b.y + a.w b.z).
+    const D2 t_yz = a1 * bww - pick<1, 2>(a0, a1) * pick<1, 3>(b1, b0);
+    const D2 s_yz = pick<1, 3>(a1, a0) * pick<1, 2>(b0, b1) + pick<0, 0>(a0, a0) * b1;
+    const D2 yz = t_yz + s_yz;
+    Q out;
+    auto* po = reinterpret_cast<unsigned char*>(&out);
+    __builtin_memcpy(po, &wx, sizeof wx);
+    __builtin_memcpy(po + sizeof wx, &yz, sizeof yz);
+    return out;
+}
+
+/// True for the quaternion types the kernels handle: four contiguous floats or doubles.
+template <class Q> constexpr bool has_simd_hamilton() {
+    using S = decltype(Q::w);
+    const bool scalar = std::is_same_v<S, float> || std::is_same_v<S, double>;
+    return scalar && sizeof(Q) == 4 * sizeof(S) && std::is_standard_layout_v<Q> &&
+           std::is_trivially_copyable_v<Q>;
+}
+
+/// hamilton_scalar(a, b), bit for bit (see the header comment for the NaN caveat), by the SSE2
+/// kernel of Q's scalar type.
+template <class Q> inline Q hamilton_simd(const Q& a, const Q& b) {
+    static_assert(has_simd_hamilton<Q>(), "hamilton_simd needs four contiguous floats or doubles");
+    if constexpr (std::is_same_v<decltype(Q::w), float>) {
+        return hamilton_simd_f32(a, b);
+    } else {
+        return hamilton_simd_f64(a, b);
+    }
+}
+
 #endif // FUSION_SIMD_HAMILTON
 
-/// a * b: the SSE kernel for float quaternions at run time on x86 hosts, else hamilton_scalar.
+/// a * b: an SSE2 kernel for float and double quaternions at run time on x86 hosts, else (other
+/// scalar types, constant evaluation, Arm) hamilton_scalar.
 template <class Q> constexpr Q hamilton_product(const Q& a, const Q& b) {
 #if FUSION_SIMD_HAMILTON
-    if constexpr (std::is_same_v<decltype(a.w), float> && sizeof(Q) == 4 * sizeof(float)) {
+    if constexpr (has_simd_hamilton<Q>()) {
         if (!__builtin_is_constant_evaluated()) {
             return hamilton_simd(a, b);
         }
