@@ -8,7 +8,7 @@
 //     x = (a.x b.w - a.z b.y) + (a.y b.z + a.w b.x)
 //     y = (a.y b.w - a.x b.z) + (a.z b.x + a.w b.y)
 //     z = (a.z b.w - a.y b.x) + (a.x b.y + a.w b.z)
-// i.e. every lane is (t1 - t2) + s with s = s1 + s2, and the w lane negates s. The kernel does the
+// i.e. every lane is (t1 - t2) + s with s = s1 + s2, and the w lane negates s. The kernels do the
 // same multiplies, the same additions in the same order and with the same operand order per lane;
 // the w lane adds -s (sign bit flipped by XOR, exact) instead of subtracting s: both are the
 // correctly rounded x + (-y), with the same signed-zero rule (IEEE 754-2019 sections 5.4.1 and
@@ -26,8 +26,9 @@
 //
 // The kernels use GCC/Clang generic vectors, not <xmmintrin.h>: single-source integer shuffles
 // compile to one pshufd each (no register copy, unlike shufps), loads and stores are movups
-// through memcpy (no cast, so -Wcast-align and strict aliasing stay clean). Define FUSION_NO_SIMD
-// to force the scalar path everywhere. The Arm targets (no SSE) only ever see the scalar path.
+// through memcpy of the object bytes (no pointer casts to vector types, so -Wcast-align and strict
+// aliasing stay clean). Define FUSION_NO_SIMD to force the scalar path everywhere. The Arm
+// targets (no SSE) only ever see the scalar path.
 
 #include <type_traits>
 

@@ -13,6 +13,8 @@
 
 // Pairs: Fusion_<op>_<scalar> and Eigen_<op>_<scalar>; "slerp_near" interpolates between
 // orientations about 0.5 deg apart (the filter and animation case), "slerp" between random ones.
+// Scalar_multiply_<scalar> is the portable reference behind operator* (what the Arm targets run;
+// GCC auto-vectorises it here), next to the SSE2 kernel that operator* uses on this host.
 
 namespace {
 
@@ -92,6 +94,7 @@ constexpr auto kIntrinsic = fusion::EulerConvention::intrinsic;
 
 MATHS_BENCH(Fusion_multiply_float, float, in.q[i] * in.r[i]);
 MATHS_BENCH(Eigen_multiply_float, float, in.eq[i] * in.er[i]);
+MATHS_BENCH(Scalar_multiply_float, float, fusion::detail::hamilton_scalar(in.q[i], in.r[i]));
 MATHS_BENCH(Fusion_rotate_float, float, in.q[i].rotate(in.v[i]));
 MATHS_BENCH(Eigen_rotate_float, float, Eigen::Vector3f(in.eq[i] * in.ev[i]));
 MATHS_BENCH(Fusion_to_matrix_float, float, fusion::to_matrix(in.q[i]));
@@ -110,6 +113,7 @@ MATHS_BENCH(Eigen_slerp_near_float, float, in.eq[i].slerp(in.t[i], in.enear[i]))
 
 MATHS_BENCH(Fusion_multiply_double, double, in.q[i] * in.r[i]);
 MATHS_BENCH(Eigen_multiply_double, double, in.eq[i] * in.er[i]);
+MATHS_BENCH(Scalar_multiply_double, double, fusion::detail::hamilton_scalar(in.q[i], in.r[i]));
 MATHS_BENCH(Fusion_rotate_double, double, in.q[i].rotate(in.v[i]));
 MATHS_BENCH(Eigen_rotate_double, double, Eigen::Vector3d(in.eq[i] * in.ev[i]));
 MATHS_BENCH(Fusion_to_matrix_double, double, fusion::to_matrix(in.q[i]));
