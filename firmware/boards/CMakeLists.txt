@@ -106,17 +106,19 @@ endif()
 # The soft-float checks must be able to fail: an object with float arithmetic (no FPU) or
 # double arithmetic (single-precision FPU), built for this core, has to be rejected.
 if(ARM_HAS_FPU)
-    add_library(softdouble_probe OBJECT ${PROJECT_SOURCE_DIR}/tests/tooling/softdouble_probe.cpp)
-    add_test(NAME tooling.soft_double_check_flags_double_code
-             COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DELF=$<TARGET_OBJECTS:softdouble_probe>
-                     -DFORBID_SOFT_DOUBLE=ON -P ${FIRMWARE_TOOLS_DIR}/check_elf_symbols.cmake)
-    set_tests_properties(tooling.soft_double_check_flags_double_code PROPERTIES
-        PASS_REGULAR_EXPRESSION "forbidden symbols: .*__aeabi_dmul \\(soft double\\)")
+    set(probe softdouble_probe)
+    set(probe_test tooling.soft_double_check_flags_double_code)
+    set(probe_flag -DFORBID_SOFT_DOUBLE=ON)
+    set(probe_finding "__aeabi_dmul \\(soft double\\)")
 else()
-    add_library(softfloat_probe OBJECT ${PROJECT_SOURCE_DIR}/tests/tooling/softfloat_probe.cpp)
-    add_test(NAME tooling.soft_float_check_flags_float_code
-             COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DELF=$<TARGET_OBJECTS:softfloat_probe>
-                     -DFORBID_SOFT_FLOAT=ON -P ${FIRMWARE_TOOLS_DIR}/check_elf_symbols.cmake)
-    set_tests_properties(tooling.soft_float_check_flags_float_code PROPERTIES
-        PASS_REGULAR_EXPRESSION "forbidden symbols: .*__aeabi_fmul \\(soft-float\\)")
+    set(probe softfloat_probe)
+    set(probe_test tooling.soft_float_check_flags_float_code)
+    set(probe_flag -DFORBID_SOFT_FLOAT=ON)
+    set(probe_finding "__aeabi_fmul \\(soft-float\\)")
 endif()
+add_library(${probe} OBJECT ${PROJECT_SOURCE_DIR}/tests/tooling/${probe}.cpp)
+add_test(NAME ${probe_test}
+         COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DELF=$<TARGET_OBJECTS:${probe}> ${probe_flag}
+                 -P ${FIRMWARE_TOOLS_DIR}/check_elf_symbols.cmake)
+set_tests_properties(${probe_test} PROPERTIES
+    PASS_REGULAR_EXPRESSION "forbidden symbols: .*${probe_finding}")
