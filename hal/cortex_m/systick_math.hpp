@@ -24,7 +24,8 @@ constexpr std::uint64_t systick_micros(std::uint64_t milliseconds, std::uint32_t
     const std::uint32_t elapsed_ticks = reload - value; // 0 .. reload
     const std::uint32_t period = reload + 1U;
     const std::uint32_t h = elapsed_ticks * 125U;
-    return milliseconds * 1000U + 8U * (h / period) + (8U * (h % period)) / period;
+    const std::uint32_t micros = 8U * (h / period) + (8U * (h % period)) / period; // < 1000
+    return milliseconds * 1000U + micros;
 }
 
 } // namespace hal::cortex_m
