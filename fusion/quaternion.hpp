@@ -38,9 +38,9 @@ template <class T> struct Quaternion {
     constexpr Quaternion operator-() const { return {-w, -x, -y, -z}; }
 
     /// Hamilton product (Sola 2017 eq. 12); (a * b) applies b first, then a. The formula and its
-    /// association are in fusion/detail/hamilton.hpp (hamilton_scalar, the reference); float and
-    /// double on an x86 host run its SSE2 kernels, bit-identical to the scalar path. The M4F has
-    /// no SIMD: 16 multiplies and 12 adds there.
+    /// association (one for double, one for float and the rest) are in fusion/detail/hamilton.hpp
+    /// (hamilton_scalar, the reference); float and double on an x86 host run its SSE2 kernels,
+    /// bit-identical to the scalar path. The M4F has no SIMD: 16 multiplies and 12 adds there.
     constexpr Quaternion operator*(const Quaternion& b) const {
         return detail::hamilton_product(*this, b);
     }

@@ -3,26 +3,34 @@
 // reference, and on x86 hosts (SSE2) kernels for float (4 lanes) and double (2 x 2 lanes) that
 // give bit-identical results.
 //
-// Both paths compute, per component (Sola 2017 eq. 12, scalar first, a * b applies b first):
+// Both paths compute, per component (Sola 2017 eq. 12, scalar first, a * b applies b first), for
+// float (and any scalar type other than double: the Arm targets' float, fixed point):
 //     w = (a.w b.w - a.x b.x) - (a.z b.z + a.y b.y)
 //     x = (a.x b.w - a.z b.y) + (a.y b.z + a.w b.x)
 //     y = (a.y b.w - a.x b.z) + (a.z b.x + a.w b.y)
 //     z = (a.z b.w - a.y b.x) + (a.x b.y + a.w b.z)
-// i.e. every lane is (t1 - t2) + s with s = s1 + s2, and the w lane negates s. The kernels do the
-// same multiplies, the same additions in the same order and with the same operand order per lane;
-// the w lane adds -s (sign bit flipped by XOR, exact) instead of subtracting s: both are the
-// correctly rounded x + (-y), with the same signed-zero rule (IEEE 754-2019 sections 5.4.1 and
-// 6.3). Results are therefore bit-identical for every input, except that when a result is NaN its
-// sign and payload may differ (section 6.3 leaves them unspecified, and Arm's default NaN differs
-// from x86 anyway). The lane layout is Eigen's SSE quaternion kernel
-// (Eigen/src/Geometry/arch/Geometry_SIMD.h) moved to the scalar-first order: one unshuffled
-// multiply a * b.wwww, seven single-source shuffles, one XOR. Seven is the fewest: each lane
-// needs every a and every b component once over the four products, so at most one product leaves
-// a in place, and that one (a * b.wwww) shares its w-lane term with the only one that could leave
-// b in place (a.wwww * b).
-// The double kernel computes the same lanes as two pairs, (w, x) and (y, z): 11 two-source shuffles
-// (shufpd/unpck), 8 multiplies, 6 adds, one XOR; Eigen's double kernel broadcasts each a component
-// instead (fewer shuffles), which needs a different association and so different bits.
+// i.e. every lane is (t1 - t2) + s with s = s1 + s2, and the w lane negates s; for double,
+// grouped by the component of a as in Eigen's double kernel, which broadcasts each component of a
+// (Eigen/src/Geometry/arch/Geometry_SIMD.h; its pairs differ, to suit its x, y, z, w storage):
+//     w = (a.w b.w - a.z b.z) - (a.x b.x + a.y b.y)
+//     x = (a.w b.x - a.z b.y) + (a.x b.w + a.y b.z)
+//     y = (a.w b.y + a.z b.x) + (a.y b.w - a.x b.z)
+//     z = (a.w b.z + a.z b.w) - (a.y b.x - a.x b.y)
+// Why two: each association suits one lane layout. The float kernel (4 lanes) needs 15 operations
+// in the first (one unshuffled multiply a * b.wwww, 7 single-source shuffles, 4 mul, 3 add, 1 XOR;
+// 7 shuffles is the fewest, see hamilton_simd_f32) and 16 in the second (2 XORs), which measured
+// no faster (1.205 vs Eigen 1.154 ns); the scalar path of the first is also what GCC
+// auto-vectorises (1.43 ns; 2.9 in the second) and what the M4F firmware has always computed. The
+// double kernel, as lane pairs (w, x) and (y, z), needs 11 two-source shuffles in the first (26
+// operations, 14 % slower than Eigen) and 4 broadcasts and 2 swaps in the second (22 operations:
+// 6 shuffles, 8 mul, 6 add/sub, 2 XORs; at par or faster). Figures: docs/performance.md.
+// The kernels do the same multiplies and the same additions in the same order; where the scalar
+// formula subtracts, a kernel may add an operand whose sign bit it flipped by XOR (exact). x - y is
+// the correctly rounded x + (-y), with the same signed-zero rule, and IEEE addition is commutative
+// (IEEE 754-2019 sections 5.4.1 and 6.3). Results are therefore bit-identical for every input,
+// except that when a result is NaN its sign and payload may differ (section 6.3 leaves them
+// unspecified, and Arm's default NaN differs from x86 anyway). The float lane layout is Eigen's SSE
+// quaternion kernel moved to the scalar-first order.
 //
 // The kernels use GCC/Clang generic vectors, not <xmmintrin.h>: single-source integer shuffles
 // compile to one pshufd each (no register copy, unlike shufps), loads and stores are movups
@@ -45,12 +53,20 @@
 
 namespace fusion::detail {
 
-/// The reference Hamilton product a * b for any quaternion type Q with members w, x, y, z.
+/// The reference Hamilton product a * b for any quaternion type Q with members w, x, y, z, in the
+/// association of the header comment for Q's scalar type.
 template <class Q> constexpr Q hamilton_scalar(const Q& a, const Q& b) {
-    return {a.w * b.w - a.x * b.x - (a.z * b.z + a.y * b.y),
-            a.x * b.w - a.z * b.y + (a.y * b.z + a.w * b.x),
-            a.y * b.w - a.x * b.z + (a.z * b.x + a.w * b.y),
-            a.z * b.w - a.y * b.x + (a.x * b.y + a.w * b.z)};
+    if constexpr (std::is_same_v<decltype(Q::w), double>) {
+        return {(a.w * b.w - a.z * b.z) - (a.x * b.x + a.y * b.y),
+                (a.w * b.x - a.z * b.y) + (a.x * b.w + a.y * b.z),
+                (a.w * b.y + a.z * b.x) + (a.y * b.w - a.x * b.z),
+                (a.w * b.z + a.z * b.w) - (a.y * b.x - a.x * b.y)};
+    } else {
+        return {a.w * b.w - a.x * b.x - (a.z * b.z + a.y * b.y),
+                a.x * b.w - a.z * b.y + (a.y * b.z + a.w * b.x),
+                a.y * b.w - a.x * b.z + (a.z * b.x + a.w * b.y),
+                a.z * b.w - a.y * b.x + (a.x * b.y + a.w * b.z)};
+    }
 }
 
 #if FUSION_SIMD_HAMILTON
@@ -85,9 +101,12 @@ template <class Q> inline Q hamilton_simd_f32(const Q& a, const Q& b) {
     F4 vb;
     __builtin_memcpy(&va, &a, sizeof va);
     __builtin_memcpy(&vb, &b, sizeof vb);
-    // Lane by lane (w, x, y, z), the terms of the formulas above:
+    // Lane by lane (w, x, y, z), the terms of the float formulas above:
     //   t1 = a.w b.w, a.x b.w, a.y b.w, a.z b.w      t2 = a.x b.x, a.z b.y, a.x b.z, a.y b.x
     //   s1 = a.z b.z, a.y b.z, a.z b.x, a.x b.y      s2 = a.y b.y, a.w b.x, a.w b.y, a.w b.z
+    // Seven shuffles is the fewest: each lane needs every a and every b component once over the
+    // four products, so at most one product leaves a in place, and that one (a * b.wwww) shares
+    // its w-lane term with the only one that could leave b in place (a.wwww * b).
     const F4 t1 = va * swizzle<0, 0, 0, 0>(vb);
     const F4 t2 = swizzle<1, 3, 1, 2>(va) * swizzle<1, 2, 3, 1>(vb);
     const F4 s1 = swizzle<3, 2, 3, 1>(va) * swizzle<3, 3, 1, 2>(vb);
@@ -100,8 +119,8 @@ template <class Q> inline Q hamilton_simd_f32(const Q& a, const Q& b) {
     return out;
 }
 
-/// The same for a double quaternion (4 contiguous doubles w, x, y, z), as the lane pairs (w, x)
-/// and (y, z).
+/// hamilton_scalar(a, b) for a double quaternion (4 contiguous doubles w, x, y, z), in the double
+/// association, as the lane pairs (w, x) and (y, z).
 template <class Q> inline Q hamilton_simd_f64(const Q& a, const Q& b) {
     using simd::D2;
     using simd::pick;
@@ -114,19 +133,21 @@ template <class Q> inline Q hamilton_simd_f64(const Q& a, const Q& b) {
     __builtin_memcpy(&a1, pa + sizeof a0, sizeof a1);
     __builtin_memcpy(&b0, pb, sizeof b0);
     __builtin_memcpy(&b1, pb + sizeof b0, sizeof b1);
-    const D2 bww = pick<0, 0>(b0, b0);
-    // (w, x): t1 - t2 = (a.w b.w - a.x b.x, a.x b.w - a.z b.y);
-    //         s1 + s2 = (a.z b.z + a.y b.y, a.y b.z + a.w b.x), negated in the w lane.
-    const D2 t_wx = a0 * bww - pick<1, 3>(a0, a1) * pick<1, 2>(b0, b1);
-    const D2 s_wx =
-        pick<1, 0>(a1, a1) * pick<1, 1>(b1, b1) + pick<0, 2>(a1, a0) * pick<0, 3>(b1, b0);
-    const simd::U2 w_sign = {0x8000000000000000ull, 0ull};
-    const D2 wx = t_wx + __builtin_bit_cast(D2, __builtin_bit_cast(simd::U2, s_wx) ^ w_sign);
-    // (y, z): t1 - t2 = (a.y b.w - a.x b.z, a.z b.w - a.y b.x);
-    //         s1 + s2 = (a.z b.x + a.w b.y, a.x b.y + a.w b.z).
-    const D2 t_yz = a1 * bww - pick<1, 2>(a0, a1) * pick<1, 3>(b1, b0);
-    const D2 s_yz = pick<1, 3>(a1, a0) * pick<1, 2>(b0, b1) + pick<0, 0>(a0, a0) * b1;
-    const D2 yz = t_yz + s_yz;
+    const D2 aw = pick<0, 0>(a0, a0), ax = pick<1, 1>(a0, a0); // broadcasts
+    const D2 ay = pick<0, 0>(a1, a1), az = pick<1, 1>(a1, a1);
+    const D2 b0s = pick<1, 0>(b0, b0), b1s = pick<1, 0>(b1, b1); // (x, w), (z, y)
+    // (w, x): g1 = a.w (b.w, b.x) - a.z (b.z, b.y); g2 = a.x (b.x, b.w) + a.y (b.y, b.z), negated
+    // in the w lane.
+    const simd::U2 lo_sign = {0x8000000000000000ull, 0ull};
+    const D2 g1_wx = aw * b0 - az * b1s;
+    const D2 g2_wx = ax * b0s + ay * b1;
+    const D2 wx = g1_wx + __builtin_bit_cast(D2, __builtin_bit_cast(simd::U2, g2_wx) ^ lo_sign);
+    // (y, z): g1 = a.w (b.y, b.z) + a.z (b.x, b.w); g2 = a.y (b.w, b.x) - a.x (b.z, b.y), negated
+    // in the z lane.
+    const simd::U2 hi_sign = {0ull, 0x8000000000000000ull};
+    const D2 g1_yz = aw * b1 + az * b0s;
+    const D2 g2_yz = ay * b0 - ax * b1s;
+    const D2 yz = g1_yz + __builtin_bit_cast(D2, __builtin_bit_cast(simd::U2, g2_yz) ^ hi_sign);
     Q out;
     auto* po = reinterpret_cast<unsigned char*>(&out);
     __builtin_memcpy(po, &wx, sizeof wx);

@@ -217,6 +217,30 @@ TEST(QuaternionSimd, InputsDetectAChangeInTheOrderOfAdditions) {
     EXPECT_GT(count_differences_from_left_to_right_sums<double>(), 100);
 }
 
+/// The association of the header comment for double (grouped by the component of a), computed
+/// in T: the double reference must be it, the float reference (what the M4F runs) must not.
+template <class T> Quaternion<T> grouped_by_a(const Quaternion<T>& a, const Quaternion<T>& b) {
+    return {(a.w * b.w - a.z * b.z) - (a.x * b.x + a.y * b.y),
+            (a.w * b.x - a.z * b.y) + (a.x * b.w + a.y * b.z),
+            (a.w * b.y + a.z * b.x) + (a.y * b.w - a.x * b.z),
+            (a.w * b.z + a.z * b.w) - (a.y * b.x - a.x * b.y)};
+}
+
+TEST(QuaternionSimd, DoubleUsesTheGroupedByAAssociationAndFloatKeepsItsOwn) {
+    Rng rng;
+    int float_differs = 0;
+    for (int n = 0; n < 10000; ++n) {
+        const Quaternion<double> a = random_quaternion<double>(rng),
+                                 b = random_quaternion<double>(rng);
+        ASSERT_TRUE(same_quaternion(fusion::detail::hamilton_scalar(a, b), grouped_by_a(a, b)))
+            << "case " << n << ": a = " << describe(a) << ", b = " << describe(b);
+        const Quaternionf af = random_quaternion<float>(rng), bf = random_quaternion<float>(rng);
+        float_differs +=
+            same_quaternion(fusion::detail::hamilton_scalar(af, bf), grouped_by_a(af, bf)) ? 0 : 1;
+    }
+    EXPECT_GT(float_differs, 100) << "the float reference changed association (M4F bits)";
+}
+
 TEST(QuaternionSimd, ProductMatchesEigenToFloatPrecision) {
     Rng rng;
     for (int n = 0; n < 5000; ++n) {
