@@ -45,8 +45,14 @@ else()
     endif()
 endif()
 
-add_library(board_support OBJECT
-    common/startup.cpp common/fault.cpp ${FIRMWARE_BOARD}/board.cpp)
+# The board interface: the common accessors (and on the QEMU boards the common init and exit)
+# over the objects of the board's board.cpp (common/board_state.hpp).
+set(board_sources common/startup.cpp common/fault.cpp common/board_state.cpp
+    ${FIRMWARE_BOARD}/board.cpp)
+if(board_qemu_machine)
+    list(APPEND board_sources common/qemu_board.cpp)
+endif()
+add_library(board_support OBJECT ${board_sources})
 target_link_libraries(board_support PUBLIC hal hal_cortex_m ${board_hal} PRIVATE project_warnings)
 target_include_directories(board_support PUBLIC ${PROJECT_SOURCE_DIR})
 

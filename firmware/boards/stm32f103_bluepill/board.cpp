@@ -1,6 +1,6 @@
 // Blue Pill (STM32F103C8T6): HSE 8 MHz -> 72 MHz, console on USART1 PA9 (TX) / PA10 (RX), the
 // default (unremapped) pins (RM0008 §9.3.8).
-#include "firmware/boards/board.hpp"
+#include "firmware/boards/common/board_state.hpp"
 #include "firmware/boards/common/vector_table.hpp"
 #include "hal/cortex_m/mmio.hpp"
 #include "hal/stm32f1/clock.hpp"
@@ -10,32 +10,23 @@
 namespace board {
 namespace {
 constexpr std::uintptr_t USART1_BASE = 0x40013800;
-constexpr Identity kIdentity{"stm32f103-bluepill", "STM32F103C8", "Cortex-M3", false};
+} // namespace
+
+namespace detail {
+const Identity kIdentity{"stm32f103-bluepill", "STM32F103C8", "Cortex-M3", false};
 
 hal::stm32::Usart g_console{USART1_BASE};
 hal::cortex_m::SysTickClock g_clock;
 hal::stm32::ClockTree g_tree{hal::stm32::ClockSource::Hsi, hal::stm32::ClockFault::None,
                              hal::stm32f1::kHsiHz, hal::stm32f1::kHsiHz, hal::stm32f1::kHsiHz};
-} // namespace
+} // namespace detail
 
 // STM32F103 medium density: 43 device interrupt vectors (RM0008 Table 63, positions 0..42).
 __attribute__((section(".isr_vector"), used)) const VectorTable<43> g_vectors =
     make_vector_table<43>();
 
-const Identity& identity() {
-    return kIdentity;
-}
-const hal::stm32::ClockTree& clock_tree() {
-    return g_tree;
-}
-hal::stm32::Usart& console() {
-    return g_console;
-}
-hal::cortex_m::SysTickClock& clock() {
-    return g_clock;
-}
-
 void init() {
+    using namespace detail;
     using namespace hal::stm32f1;
     g_tree = configure_clock_tree(kBluePillHseHz, kBluePillPllMul);
     (void)g_clock.start(g_tree.sysclk_hz);
@@ -49,7 +40,7 @@ void init() {
 }
 
 void exit(int /*code*/) {
-    g_console.flush();
+    detail::g_console.flush();
     for (;;) {
         __asm volatile("wfi");
     }

@@ -1,6 +1,6 @@
 // WeAct Black Pill (STM32F411CEU6): HSE 25 MHz -> 100 MHz, console on USART1 PA9 (TX) /
 // PA10 (RX), AF7 (DS10314 Table 9).
-#include "firmware/boards/board.hpp"
+#include "firmware/boards/common/board_state.hpp"
 #include "firmware/boards/common/vector_table.hpp"
 #include "hal/cortex_m/mmio.hpp"
 #include "hal/stm32f4/clock.hpp"
@@ -10,32 +10,23 @@
 namespace board {
 namespace {
 constexpr std::uintptr_t USART1_BASE = 0x40011000;
-constexpr Identity kIdentity{"stm32f411-blackpill", "STM32F411CE", "Cortex-M4F", false};
+} // namespace
+
+namespace detail {
+const Identity kIdentity{"stm32f411-blackpill", "STM32F411CE", "Cortex-M4F", false};
 
 hal::stm32::Usart g_console{USART1_BASE};
 hal::cortex_m::SysTickClock g_clock;
 hal::stm32::ClockTree g_tree{hal::stm32::ClockSource::Hsi, hal::stm32::ClockFault::None,
                              hal::stm32f4::kHsiHz, hal::stm32f4::kHsiHz, hal::stm32f4::kHsiHz};
-} // namespace
+} // namespace detail
 
 // STM32F411: 86 device interrupt vectors (RM0383 Table 37, positions 0..85).
 __attribute__((section(".isr_vector"), used)) const VectorTable<86> g_vectors =
     make_vector_table<86>();
 
-const Identity& identity() {
-    return kIdentity;
-}
-const hal::stm32::ClockTree& clock_tree() {
-    return g_tree;
-}
-hal::stm32::Usart& console() {
-    return g_console;
-}
-hal::cortex_m::SysTickClock& clock() {
-    return g_clock;
-}
-
 void init() {
+    using namespace detail;
     using namespace hal::stm32f4;
     g_tree = configure_clock_tree(kBlackPillHseHz, kBlackPillPll);
     (void)g_clock.start(g_tree.sysclk_hz);
@@ -53,7 +44,7 @@ void init() {
 }
 
 void exit(int /*code*/) {
-    g_console.flush();
+    detail::g_console.flush();
     for (;;) {
         __asm volatile("wfi");
     }
