@@ -192,8 +192,8 @@ template <int F> struct Arith<fixed::Q<F>> {
     /// 16-bit halves (once per step). Both roundings are to nearest (a floor here biased the
     /// step and let two runs drift apart in heading). Error <= 2^-13 of the step length plus
     /// 1 LSB (tested): a step of beta dt ~ 3e-4 is 5,500 LSB, so below 1.7 LSB; at a start-up
-    /// gain of 2 and dt = 0.01 s ~25 LSB (1.5e-6). Three multiplies instead of a 64-bit
-    /// product (ARMv6-M has no long multiply: 30 instructions less per component there).
+    /// gain of 2 and dt = 0.01 s at most ~41 LSB (2.4e-6). Three multiplies instead of a 64-bit
+    /// product (ARMv6-M has no long multiply; measured there: classic-fixed 1,573 -> 1,495).
     /// Ranges: |k| <= 5 (gain <= 10, dt <= 0.5 s) so kh < 2^11; |u| <= 2^15; kl u < 2^31.
     struct InvNormScaled {
         InvNorm n;

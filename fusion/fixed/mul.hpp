@@ -79,7 +79,7 @@ FUSION_INLINE constexpr std::uint64_t square64(std::int32_t v) {
 /// wraps harmlessly, like the int64 result's truncation); M must not overflow: |ah bl| <= |a| +
 /// 2^S, so the result equals the int64 computation whenever sum (|a_i| + |b_i|) + 4 n 2^S < 2^31
 /// (for Q7.24, S = 12: the operands' magnitudes add up to less than 127.9). L < n 2^2S.
-/// On ARMv6-M a product of two Q24 values then costs about 10 instructions instead of 30.
+/// Measured on ARMv6-M in the filters' gradient and prediction: classic-fixed 2,086 -> 1,820.
 template <int S> class SplitDot {
     static_assert(S >= 1 && S <= 14, "SplitDot: 1 <= S <= 14 (L must not overflow)");
     static constexpr std::uint32_t mask = (std::uint32_t{1} << S) - 1u;
