@@ -194,7 +194,8 @@ template <int F> struct Arith<fixed::Q<F>> {
     /// 1 LSB (tested): a step of beta dt ~ 3e-4 is 5,500 LSB, so below 1.7 LSB; at a start-up
     /// gain of 2 and dt = 0.01 s at most ~41 LSB (2.4e-6). Three multiplies instead of a 64-bit
     /// product (ARMv6-M has no long multiply; measured there: classic-fixed 1,573 -> 1,495).
-    /// Ranges: |k| <= 5 (gain <= 10, dt <= 0.5 s) so kh < 2^11; |u| <= 2^15; kl u < 2^31.
+    /// Ranges: |k| <= 5 (gain <= 10, dt <= 0.5 s) so kh < 2^11; |u| <= 2^15 (saturated); kl u <
+    /// 2^31.
     struct InvNormScaled {
         InvNorm n;
         std::int32_t kh, kl; ///< k = kh 2^16 + kl, kl in [0, 2^16)
@@ -208,8 +209,12 @@ template <int F> struct Arith<fixed::Q<F>> {
         const std::int32_t cp =
             static_cast<std::int32_t>(static_cast<std::uint32_t>(c.raw()) << s.n.pre);
         // c / |v| = cp r / 2^61: (cp / 2^16) (r / 2^15) is u in Q30 (< 2^31), u in Q15 rounded
-        const std::int32_t u =
+        const std::int32_t ur =
             ((cp >> 16) * static_cast<std::int32_t>(s.n.r >> 15) + (1 << 14)) >> 15;
+        // A component equal to the whole norm can round past 2^15 (|u| = 1 + 2^-15), where kl u
+        // would overflow: u is saturated to 16 bits, [-2^15, 2^15 - 1] (one SSAT on ARMv7-M;
+        // a fuzz_filters find, input tests/fuzz/corpus/filters/regress_scaled_step_overflow).
+        const std::int32_t u = Q::from_raw(ur).template saturated_bits<16>().raw();
         return Q::from_raw(s.kh * u * 2 + ((s.kl * u + (1 << 14)) >> 15)); // k u / 2^15, rounded
     }
     static FUSION_INLINE Q apply(Q c, InvNorm inv) {
