@@ -16,6 +16,8 @@ mkdir -p build/tidy-stack # the build logs sit next to the build folders
 status=0
 for preset in "${presets[@]}"; do
     dir=build/tidy-stack/${preset}
+    # Relink every image, so the link-time call graphs (*.ltrans*.ci) are this build's.
+    rm -f "${dir}"/firmware/boards/*.elf "${dir}"/firmware/boards/*.ltrans*
     if ! { CXXFLAGS="-fstack-usage -fcallgraph-info=su" cmake --preset "${preset}" -B "${dir}" &&
            cmake --build "${dir}" -j2; } >"${dir}.log" 2>&1; then
         tail -20 "${dir}.log" >&2

@@ -2,8 +2,9 @@
 """Worst-case stack of a firmware image, checked against its linker script's __stack_size.
 
 Inputs: a firmware build compiled with `-fstack-usage -fcallgraph-info=su` (gcc writes one .ci
-call graph per object, VCG format, each defined function labelled "N bytes (static|dynamic...)"),
-the linked ELF and the board's linker script. See toolchain/check_stack.sh.
+call graph per object, VCG format, each defined function labelled "N bytes (static|dynamic...)";
+with link-time optimisation one per link partition, <elf>.ltrans<N>.ltrans.ci), the linked ELF
+and the board's linker script. See toolchain/check_stack.sh.
 
 Model (ARM DDI 0403E B1.5.6-B1.5.8, exception entry and priorities):
 - main: the call tree from Reset_Handler (static constructors via .init_array, then app_main).
@@ -21,6 +22,7 @@ Model (ARM DDI 0403E B1.5.6-B1.5.8, exception entry and priorities):
   check; Reset_Handler's indirect calls are resolved to the .init_array entries of the ELF.
 """
 import argparse
+import glob
 import os
 import re
 import subprocess
@@ -343,10 +345,16 @@ def main():
 
     graph = Graph()
     objects = image_objects(a.build_dir, a.elf)
+    # With link-time optimisation the objects hold GIMPLE only; the code, and gcc's call graph
+    # of it, come from the link step's partitions: <elf>.ltrans<N>.ltrans.ci next to the ELF.
+    ltrans = sorted(glob.glob(glob.escape(a.elf) + ".ltrans*.ltrans.ci"))
     for obj in objects:
         ci = obj[: -len(".obj")] + ".ci"
-        if not os.path.exists(ci):
+        if os.path.exists(ci):
+            graph.load_ci(ci)
+        elif not ltrans:
             raise Fail(f"{ci}: missing; build with -fstack-usage -fcallgraph-info=su")
+    for ci in ltrans:
         graph.load_ci(ci)
     at = {}
     for line in run([a.nm, a.elf]).splitlines():

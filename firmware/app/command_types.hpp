@@ -80,18 +80,13 @@ constexpr const char* to_string(FilterChoice f) {
     return "?";
 }
 
-/// The `help` reply, one line per entry.
+/// The `help` reply, one line per entry: the command words and their arguments (docs/protocol.md
+/// describes each). Terse on purpose: every byte here is flash on the 16 KB images.
 inline constexpr const char* kCommandHelp[] = {
-    "help                 list commands",
-    "status               mode, rate, filter, counters",
-    "reset                restart the filter",
-    "cal [SAMPLES]        start gyro calibration (keep still)",
-    "mode text|binary     output mode",
-    "rate HZ              output rate in Hz (e.g. 50 or 12.5)",
-    "div N                output every N-th sample (1..65535)",
-    "filter NAME          classic|robust|classic-fixed|robust-fixed",
-    "beta B               filter gain (e.g. 0.041)",
-    "euler off|SEQ        Euler columns in text mode (ZYX intrinsic, zyx extrinsic)",
+    "commands: help status reset cal [SAMPLES] calibrate",
+    "mode text|binary, rate HZ, div N, divider N, beta B",
+    "filter classic|robust|classic-fixed|robust-fixed",
+    "euler off|ZYX|XYZ|ZXZ|... (upper: intrinsic, lower: extrinsic)",
 };
 
 } // namespace app

@@ -47,12 +47,16 @@ endif()
 
 # The board interface: the common accessors (and on the QEMU boards the common init and exit)
 # over the objects of the board's board.cpp (common/board_state.hpp).
-set(board_sources common/startup.cpp common/fault.cpp common/board_state.cpp
-    ${FIRMWARE_BOARD}/board.cpp)
+set(board_sources common/startup.cpp common/fault.cpp common/board_state.cpp common/mem.cpp
+    common/libm_atan2f.cpp ${FIRMWARE_BOARD}/board.cpp)
 if(board_qemu_machine)
     list(APPEND board_sources common/qemu_board.cpp)
 endif()
 add_library(board_support OBJECT ${board_sources})
+# memcpy/memset/atan2f as real code, not LTO bytecode: calls to them appear only during code
+# generation, after link-time optimisation would have discarded their unreferenced definitions.
+set_source_files_properties(common/mem.cpp common/libm_atan2f.cpp
+                            PROPERTIES COMPILE_OPTIONS -fno-lto)
 target_link_libraries(board_support PUBLIC hal hal_cortex_m ${board_hal} PRIVATE project_warnings)
 target_include_directories(board_support PUBLIC ${PROJECT_SOURCE_DIR})
 
@@ -123,6 +127,8 @@ else()
     set(probe_finding "__aeabi_fmul \\(soft-float\\)")
 endif()
 add_library(${probe} OBJECT ${PROJECT_SOURCE_DIR}/tests/tooling/${probe}.cpp)
+# Machine code, not LTO bytecode: the check reads the object's symbols.
+set_target_properties(${probe} PROPERTIES INTERPROCEDURAL_OPTIMIZATION OFF)
 add_test(NAME ${probe_test}
          COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DELF=$<TARGET_OBJECTS:${probe}> ${probe_flag}
                  -P ${FIRMWARE_TOOLS_DIR}/check_elf_symbols.cmake)

@@ -259,7 +259,18 @@ TEST(CommandErrors, HaveAReplyTextEach) {
         EXPECT_FALSE(text.empty());
         EXPECT_NE(text, "error") << e;
     }
-    EXPECT_EQ(std::size(app::kCommandHelp), 10U);
+}
+
+TEST(CommandHelp, NamesEveryCommandWord) {
+    std::string help;
+    for (const char* line : app::kCommandHelp) {
+        help += std::string{" "} + line + " ";
+    }
+    for (const auto& w : app::detail::kCommandWords) {
+        if (std::string{w.name} != "?") {
+            EXPECT_NE(help.find(std::string{" "} + w.name + " "), std::string::npos) << w.name;
+        }
+    }
 }
 
 } // namespace
