@@ -43,18 +43,28 @@ Quaternion<T> nlerp(const Quaternion<T>& a, const Quaternion<T>& b, T t,
 
 /// Spherical linear interpolation of unit quaternions at constant angular velocity:
 /// sin((1 - t) Omega) / sin(Omega) a + sin(t Omega) / sin(Omega) b, Omega the angle between a and b
-/// (oriented for `path`). t = 0 returns a and t = 1 returns b bit for bit (sin(Omega) / sin(Omega)
-/// is exactly 1). t outside [0, 1] extrapolates along the great circle.
-/// Numerics: Omega = acos(a . b) loses half its digits for nearly equal inputs, but there the
-/// weights sin(t Omega) / sin(Omega) = t (1 + (1 - t^2) Omega^2 / 6 + ...) depend on Omega only at
-/// second order, so the interpolated orientation stays within rounding (measured: float results
-/// within 1.7e-7 rad of a double reference for inputs 1e-4 to 0.1 rad apart; the tests check
-/// near-identical inputs down to 1e-17 rad). When a . b >= 1 - epsilon (Omega below ~5e-4 rad in
-/// float, ~2e-8 in double) the weights are exactly 1 - t and t, whose error is below rounding.
-/// a . b < 0 happens only with Path::long_way or as_given; near Omega = pi acos is useless (the
-/// weights are ~1/sin(Omega)), so there Omega = pi - 2 asin(|a + b| / 2) from the chord. Exactly
-/// antipodal inputs (the same orientation the long way: a full turn) have no unique great circle;
-/// one through a * (0, 1, 0, 0) is used and the t = 1 end is -a to rounding. Never NaN.
+/// (oriented for `path`). t = 0 returns a and t = 1 returns b bit for bit. t outside [0, 1]
+/// extrapolates along the great circle. Never NaN for unit inputs.
+/// Numerics (one asin of an argument <= 1/2, one sine/cosine pair, one division; no acos):
+/// - The angle phi between a and b', the one of +-b nearer to a (phi <= 90 deg), comes from
+///   h = sin(phi / 2) = |a - b'| / 2 (the chord) when phi <= 60 deg, phi = 2 asin(h), and from
+///   c = |a . b| = cos(phi) above, phi = pi/2 - asin(c): the argument of asin is at most 1/2 either
+///   way, where asin is well conditioned and cheap (acos(a . b) near 1 loses half its digits).
+///   sin(phi) comes from the same quantity: 2 h sqrt(1 - h^2), or sqrt(1 - c^2). Omega = phi, or
+///   pi - phi when the path takes the far side (a . b < 0 with Path::long_way or as_given).
+/// - sin((1 - t) Omega) = sin(Omega) cos(t Omega) - cos(Omega) sin(t Omega) (sine difference), so
+///   with cos(Omega) = a . b (oriented) the weights need one sin and one cos of the same argument
+///   (GCC makes one sincos call) and one division, against Eigen's acos, three sines and two
+///   divisions. t = 0 gives the weights 1 and 0 exactly; t = 1 returns b' directly. The price: the
+///   weight of a for t near 1 is a difference, so float results are within 3.9e-7 rad of a long
+///   double reference at large angles (acos-based version: 2.7e-7), 1.7e-7 within 0.01 rad.
+/// - Small angles: below Omega = small_angle (1e-8 rad in double, 3.5e-4 in float) the weights
+///   sin(t Omega) / sin(Omega) = t (1 + (1 - t^2) Omega^2 / 6 + ...) are 1 - t and t to rounding,
+///   and are used as such (also for identical inputs, where the chord is 0).
+/// - Near Omega = pi (the far side of nearly equal orientations) the weights are ~1 / sin(Omega);
+///   sin and cos of the rounded Omega are used there. Exactly antipodal inputs (the same
+///   orientation the long way: a full turn) have no unique great circle; one through
+///   a * (0, 1, 0, 0) is used and the t = 1 end is -a to rounding.
 template <class T>
 Quaternion<T> slerp(const Quaternion<T>& a, const Quaternion<T>& b, T t,
                     Path path = Path::shortest) {
@@ -63,27 +73,45 @@ Quaternion<T> slerp(const Quaternion<T>& a, const Quaternion<T>& b, T t,
     const bool flip =
         (path == Path::shortest && raw < T(0)) || (path == Path::long_way && raw > T(0));
     const T sign = flip ? T(-1) : T(1);
-    const T d = raw * sign;
+    const T d = raw * sign; // cos(Omega)
+    const bool far = d < T(0);
+    const T near_sign = far ? -sign : sign; // near_sign * b is b'
+    const T h2 = (a - b * near_sign).squared_norm() / T(4);
+    const T h = detail::sqrt(h2); // sin(phi / 2)
+    if (far && !(h > detail::epsilon<T>())) {
+        const Quaternion<T> p = a * Quaternion<T>{T(0), T(1), T(0), T(0)}; // unit, a . p = 0
+        const T angle = pi_v<T> * t;
+        return a * detail::cos(angle) + p * detail::sin(angle);
+    }
+    if (!(t < T(1)) && !(t > T(1))) {
+        return b * sign; // t == 1 (written without == for -Wfloat-equal)
+    }
     T ka = T(1) - t;
     T kb = t;
-    T omega = T(0);
-    if (d >= T(0)) {
-        if (d < T(1) - detail::epsilon<T>()) {
-            omega = detail::acos(d); // d in [0, 1): no clamp needed
+    if (far || h > detail::small_angle<T>() / T(2)) {
+        const T c = detail::fabs(raw);
+        const T c2 = c * c;
+        const bool from_cos = c2 < h2; // phi > 60 deg
+        const T y = detail::asin_half(from_cos ? c : h, from_cos ? c2 : h2);
+        // pi/2 - y and pi - phi with the low parts of pi/2 and pi (Cody and Waite), so the
+        // angle does not carry the rounding of pi (4.4e-8 in float).
+        const T half_pi = pi_v<T> / T(2);
+        const T half_pi_lo = T(pi_v<long double> / 2 - static_cast<long double>(half_pi));
+        const T phi = from_cos ? half_pi - (y - half_pi_lo) : T(2) * y;
+        const T omega = far ? pi_v<T> - (phi - T(2) * half_pi_lo) : phi;
+        // sin(phi) = sin(Omega) from the same quantity as phi, and cos(Omega) = a . b. On the far
+        // side the weights are ~1 / sin(Omega) and the rounding of Omega = pi - phi itself
+        // (~1e-16 against an Omega - pi of 1e-6, say) shows: there sin and cos of the rounded Omega
+        // are used, consistent with the sin(t Omega) below (a second sincos, on that path only).
+        T sin_omega = (from_cos ? T(1) : T(2) * h) * detail::sqrt(T(1) - (from_cos ? c2 : h2));
+        T cos_omega = d;
+        if (far) {
+            sin_omega = detail::sin(omega);
+            cos_omega = detail::cos(omega);
         }
-    } else {
-        const T half_chord = (a + b * sign).norm() / T(2); // sin((pi - Omega) / 2)
-        if (!(half_chord > detail::epsilon<T>())) {
-            const Quaternion<T> p = a * Quaternion<T>{T(0), T(1), T(0), T(0)}; // unit, a . p = 0
-            const T angle = pi_v<T> * t;
-            return a * detail::cos(angle) + p * detail::sin(angle);
-        }
-        omega = pi_v<T> - T(2) * detail::asin_clamped(half_chord);
-    }
-    if (omega > T(0)) {
-        const T s = detail::sin(omega);
-        ka = detail::sin(ka * omega) / s;
-        kb = detail::sin(kb * omega) / s;
+        const T angle = t * omega;
+        kb = detail::sin(angle) / sin_omega;
+        ka = detail::cos(angle) - cos_omega * kb;
     }
     return a * ka + b * (kb * sign);
 }

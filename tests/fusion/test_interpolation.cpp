@@ -89,7 +89,9 @@ TEST(Slerp, MakesAFullTurnTheLongWayBetweenEqualOrientations) {
         const Quaterniond b = a * fusion::from_axis_angle(rng.unit_vector(), 1e-6);
         const Quaterniond mid = fusion::slerp(a, b, 0.5, Path::long_way);
         ASSERT_NEAR(mid.norm(), 1.0, 1e-9);
-        ASSERT_NEAR(fusion::angular_distance(a, mid), kPi - 0.5e-6, 1e-9);
+        // The weights are ~1 / sin(Omega) = 2e6 here, so rounding (2e-16) shows as ~1e-9 rad:
+        // measured up to 1.1e-9 over 30,000 pairs, for the acos-based slerp as for this one.
+        ASSERT_NEAR(fusion::angular_distance(a, mid), kPi - 0.5e-6, 2e-9);
     }
 }
 
