@@ -132,6 +132,8 @@ int run(const std::vector<std::string>& args) {
     if (rc != 0) {
         std::fprintf(stderr, "imu-sim qemu: the firmware ended with status %d (%s)\n", rc,
                      rc == 3     ? "a transaction did not match the trace"
+                     : rc == 4   ? "the sensor never came up over the trace"
+                     : rc == 5   ? "the driver gave up: bus stuck after a failed recovery"
                      : rc == 2   ? "bad arguments or trace"
                      : rc == 124 ? "timed out"
                                  : "see its messages");

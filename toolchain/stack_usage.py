@@ -44,6 +44,12 @@ def run(cmd):
     return subprocess.run(cmd, check=True, capture_output=True, text=True).stdout
 
 
+def is_lto_ir(obj):
+    """True for an object holding GCC's LTO bytecode (sections .gnu.lto_*), not machine code."""
+    with open(obj, "rb") as f:
+        return b".gnu.lto_" in f.read()
+
+
 def image_objects(build_dir, elf):
     """Object files linked into `elf`, from the Ninja link command (archives expanded)."""
     rel = os.path.relpath(elf, build_dir)
@@ -347,13 +353,23 @@ def main():
     objects = image_objects(a.build_dir, a.elf)
     # With link-time optimisation the objects hold GIMPLE only; the code, and gcc's call graph
     # of it, come from the link step's partitions: <elf>.ltrans<N>.ltrans.ci next to the ELF.
+    # A .ci next to an LTO object is left over from an older non-LTO build: never read it (its
+    # frames would shadow the link step's), and link-time graphs older than an object are
+    # left over from an older link.
     ltrans = sorted(glob.glob(glob.escape(a.elf) + ".ltrans*.ltrans.ci"))
+    newest_object = max((os.path.getmtime(o) for o in objects), default=0.0)
+    for ci in ltrans:
+        if os.path.getmtime(ci) < newest_object:
+            raise Fail(f"{ci}: older than the objects (a previous link's); relink {a.elf}")
     for obj in objects:
         ci = obj[: -len(".obj")] + ".ci"
-        if os.path.exists(ci):
-            graph.load_ci(ci)
-        elif not ltrans:
+        if is_lto_ir(obj):
+            if not ltrans:
+                raise Fail(f"{obj}: LTO object, but no {a.elf}.ltrans*.ltrans.ci from the link")
+            continue
+        if not os.path.exists(ci):
             raise Fail(f"{ci}: missing; build with -fstack-usage -fcallgraph-info=su")
+        graph.load_ci(ci)
     for ci in ltrans:
         graph.load_ci(ci)
     at = {}

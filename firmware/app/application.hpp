@@ -24,7 +24,7 @@ struct AppSettings {
     std::uint32_t divider = 1;   ///< send every N-th sample
     std::uint32_t baud = 115200; ///< the divider is raised until the output fits
     protocol::TextOptions text{};
-    std::uint8_t bring_up_attempts = 4; ///< driver.init() calls, back-off 100 ms doubling
+    std::uint8_t bring_up_attempts = 4; ///< driver.init() calls, back-off 100 ms doubling to 5 s
     bool announce = true;               ///< status lines (sensor found, errors) on the UART
     bool calibrate_at_start = false;    ///< gyro calibration right after bring-up (float builds)
 };
@@ -47,12 +47,15 @@ constexpr std::uint32_t sample_period_us(const mpu6050::Config& c) {
 }
 
 /// Samples lost between two reads `dt_us` apart: none up to 1.5 periods, then the rounded
-/// number of periods minus the one that arrived.
+/// number of periods minus the one that arrived. Rounded from the quotient and remainder, so
+/// a gap near 2^32 us (the clamp of step()) does not wrap (dt + period / 2 would).
 constexpr std::uint32_t missed_between(std::uint32_t dt_us, std::uint32_t period_us) {
     if (period_us == 0U || dt_us <= period_us + period_us / 2U) {
         return 0;
     }
-    return (dt_us + period_us / 2U) / period_us - 1U;
+    const std::uint32_t whole = dt_us / period_us;
+    const std::uint32_t rest = dt_us % period_us;
+    return whole - 1U + (rest >= period_us - period_us / 2U ? 1U : 0U);
 }
 
 template <class Bus, class Clock, class Uart, class Filters> class Application {
@@ -65,8 +68,11 @@ template <class Bus, class Clock, class Uart, class Filters> class Application {
         divider_ = choose_divider(settings.divider);
     }
 
+    /// Longest wait between two bring-up attempts (the doubling stops there).
+    static constexpr std::uint32_t kMaxBackoffMs = 5000;
+
     /// Brings the sensor up: up to bring_up_attempts tries of the driver's whole bring-up
-    /// (which itself retries), waiting 100, 200, 400 ms ... between them.
+    /// (which itself retries), waiting 100, 200, 400 ms ... (at most kMaxBackoffMs) between them.
     mpu6050::Status bring_up() {
         mpu6050::Status status = mpu6050::fail(mpu6050::ErrorCode::NotReady);
         std::uint32_t backoff_ms = 100;
@@ -85,7 +91,7 @@ template <class Bus, class Clock, class Uart, class Filters> class Application {
                 break;
             }
             clock_.delay_us(backoff_ms * 1000U);
-            backoff_ms *= 2U;
+            backoff_ms = backoff_ms >= kMaxBackoffMs / 2U ? kMaxBackoffMs : backoff_ms * 2U;
         }
         return status;
     }
@@ -161,12 +167,12 @@ template <class Bus, class Clock, class Uart, class Filters> class Application {
             break;
         case CommandKind::SetDivider:
             divider_ = choose_divider(c.count);
-            message("ok: divider set", "");
+            report_divider();
             break;
         case CommandKind::SetRateHz:
             divider_ = choose_divider(protocol::divider_for_rate(
                 period_us_, static_cast<std::uint64_t>(c.number.to_milli())));
-            message("ok: rate set", "");
+            report_divider();
             break;
         case CommandKind::SetFilter:
             if (filters_.select(c.filter)) {
@@ -232,8 +238,9 @@ template <class Bus, class Clock, class Uart, class Filters> class Application {
     void calibrate(std::uint32_t samples) {
         if constexpr (Filters::kFloat) {
             mpu6050::CalibrationOptions options;
-            if (samples != 0U) {
-                options.samples = static_cast<std::uint16_t>(samples > 5000U ? 5000U : samples);
+            if (samples != 0U) { // the parser bounds it to kMaxCalibrationSamples
+                options.samples = static_cast<std::uint16_t>(
+                    samples > kMaxCalibrationSamples ? kMaxCalibrationSamples : samples);
             }
             message("calibrating: keep the sensor still", "");
             const auto r = mpu6050::calibrate_gyro_bias(sensor_, options);
@@ -284,6 +291,13 @@ template <class Bus, class Clock, class Uart, class Filters> class Application {
         }
         std::uint8_t bytes[protocol::kMaxOutputBytes] = {};
         uart_.write(bytes, protocol::encode_message(settings_.mode, text, n, bytes));
+    }
+
+    /// The divider in force, which the baud rate may have raised above the one asked for.
+    void report_divider() {
+        char digits[protocol::kMaxDecDigits + 1] = {};
+        (void)protocol::format_u64(digits, divider_);
+        message("ok: divider ", digits);
     }
 
     void report_sensor() {

@@ -162,7 +162,9 @@ constexpr hal::Result<Command, CommandError> parse_command_line(const char* line
     case CommandKind::Calibrate:
     case CommandKind::SetDivider: {
         const bool cal = c.kind == CommandKind::Calibrate;
-        const UintParse u = parse_uint(arg.text, arg.n, 1U, cal ? 1000000U : 65535U);
+        // A calibration needs two samples at least (drivers/mpu6050/calibration.hpp).
+        const UintParse u =
+            parse_uint(arg.text, arg.n, cal ? 2U : 1U, cal ? kMaxCalibrationSamples : 65535U);
         if (!u.ok) {
             return hal::Err{detail::number_error(u.error)};
         }

@@ -11,8 +11,8 @@ namespace app {
 
 enum class CommandKind : std::uint8_t {
     Help,       ///< `help`: list the commands
-    Status,     ///< `status`: report mode, rate, filter, counters
-    Reset,      ///< `reset`: restart the filter (and counters)
+    Status,     ///< `status`: report the filter, the counters and the divider
+    Reset,      ///< `reset`: restart the filter (the counters keep counting)
     Calibrate,  ///< `cal [SAMPLES]`: start gyro calibration (count 0 = the default length)
     SetMode,    ///< `mode text|binary`
     SetRateHz,  ///< `rate HZ`: output rate in Hz (decimal); the app derives the divider
@@ -21,6 +21,9 @@ enum class CommandKind : std::uint8_t {
     SetBeta,    ///< `beta B`: filter gain (decimal >= 0; the filter validates its own range)
     SetEuler,   ///< `euler off|SEQ`: Euler columns in text mode, SEQ e.g. ZYX or zyx
 };
+
+/// Longest gyro calibration `cal N` accepts (25 s at 200 Hz; the driver counts in 16 bits).
+inline constexpr std::uint32_t kMaxCalibrationSamples = 5000;
 
 enum class FilterChoice : std::uint8_t { Classic, Robust, ClassicFixed, RobustFixed };
 

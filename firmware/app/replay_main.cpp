@@ -3,9 +3,11 @@
 // Command line (QEMU `-semihosting-config enable=on,target=native,arg=TRACE[,arg=FILTER]`):
 // the trace path and optionally the filter name. Output: the binary protocol on USART1, one
 // frame per sample. Exit 0 when the whole trace was replayed, 2 on bad arguments or trace, 3 on a
-// transaction that does not match the trace. At the end of a clean replay it reports the stack
-// high-water mark on the semihosting console (not on the UART, whose bytes the bit-identity test
-// compares): `replay: stack used N bytes` (measured by painting; see paint_stack()).
+// transaction that does not match the trace, 4 when the sensor never came up, 5 when the driver
+// gave up part-way (the bus stayed stuck after a recovery). At the end of a clean replay it reports
+// the stack high-water mark on the semihosting console (not on the UART, whose bytes the
+// bit-identity test compares): `replay: stack used N bytes` (measured by painting; see
+// paint_stack()).
 #include <cstdint>
 #include <new> // placement new only: constructs the application in static storage
 
@@ -151,12 +153,17 @@ int app_main() {
     if (!application->bring_up().ok()) {
         return g_bus.failed() ? 3 : 4;
     }
-    while (!g_bus.at_end() && !g_bus.failed()) {
+    // A driver that gave up (bus stuck after a failed recovery) no longer reads: stop there.
+    while (!g_bus.at_end() && !g_bus.failed() && !application->health().fatal) {
         (void)application->step();
     }
     board::console().flush();
     if (g_bus.failed()) {
         return 3;
+    }
+    if (!g_bus.at_end()) {
+        say("replay: the driver gave up (bus stuck after a failed recovery) before the end");
+        return 5;
     }
     report_stack();
     return 0;

@@ -84,8 +84,11 @@ AppReplayResult run(const hal::host::Trace& trace, const std::string& name,
         out.error = name + ": sensor bring-up failed over the trace";
     }
     const std::size_t total = trace.records.size();
-    for (std::size_t steps = 0;
-         out.error.empty() && !bus.bus().mismatch() && bus.bus().remaining() > 0; ++steps) {
+    // A driver that gave up (fatal: the bus stayed stuck after a recovery) no longer touches the
+    // bus, so the rest of the trace would never be consumed: stop and say where.
+    for (std::size_t steps = 0; out.error.empty() && !bus.bus().mismatch() &&
+                                !application.health().fatal && bus.bus().remaining() > 0;
+         ++steps) {
         (void)application.step();
         if (options.progress && steps % 20'000 == 0) {
             options.progress(bus.bus().position(), total);
@@ -96,6 +99,11 @@ AppReplayResult run(const hal::host::Trace& trace, const std::string& name,
     }
     if (bus.bus().mismatch()) {
         out.error = *bus.bus().mismatch();
+    } else if (out.error.empty() && application.health().fatal && bus.bus().remaining() > 0) {
+        const hal::host::TraceRecord& next = trace.records[bus.bus().position()];
+        out.error = name + ":" + std::to_string(next.line) +
+                    ": the driver gave up (bus stuck after a failed recovery); " +
+                    std::to_string(bus.bus().remaining()) + " records not replayed";
     }
     out.records = bus.bus().position();
     out.counters = application.counters();

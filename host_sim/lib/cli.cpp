@@ -143,7 +143,11 @@ std::optional<long long> parse_int(const std::string& text) {
     }
     errno = 0;
     char* end = nullptr;
-    const long long value = std::strtoll(text.c_str(), &end, 0);
+    // Decimal, or hex after 0x (7-bit addresses); never octal: "010" is ten, as a user means it.
+    const std::size_t digits = text.front() == '-' || text.front() == '+' ? 1 : 0;
+    const bool hex = text.size() > digits + 2 && text[digits] == '0' &&
+                     (text[digits + 1] == 'x' || text[digits + 1] == 'X');
+    const long long value = std::strtoll(text.c_str(), &end, hex ? 16 : 10);
     if (end != text.c_str() + text.size() || errno == ERANGE) {
         return std::nullopt;
     }

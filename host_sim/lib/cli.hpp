@@ -52,7 +52,8 @@ class Parser {
 
 /// Parses a whole decimal/float number; nullopt when text is not exactly one finite number.
 std::optional<double> parse_double(const std::string& text);
-/// Parses a whole decimal integer (optionally 0x-prefixed hex); nullopt when not exactly one.
+/// Parses a whole decimal integer (optionally 0x-prefixed hex; a leading 0 is still decimal);
+/// nullopt when not exactly one.
 std::optional<long long> parse_int(const std::string& text);
 
 } // namespace imu_sim::cli

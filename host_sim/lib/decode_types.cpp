@@ -31,4 +31,17 @@ std::uint64_t SequenceTracker::accept(std::uint32_t sequence, std::uint32_t time
     return epoch_us_ + time_us;
 }
 
+const char* SequenceTracker::reject_backward_time(std::uint32_t sequence, std::uint32_t time_us) {
+    if (!have_last_) {
+        return nullptr;
+    }
+    const std::uint32_t advance = sequence - last_sequence_; // modulo 2^32
+    const std::uint32_t forward_us = time_us - last_time_us_;
+    if (advance == 0U || advance >= 0x80000000U || forward_us < 0x80000000U) {
+        return nullptr; // a restart (accept() handles it), or time in order / wrapped
+    }
+    last_time_us_ = time_us;
+    return "time_us goes back while the sequence moves on (damaged line?)";
+}
+
 } // namespace imu_sim::decode

@@ -38,12 +38,19 @@ struct DecodeSinks {
 
 /// Counts sequence gaps and restarts and unwraps the 32-bit microsecond timestamp.
 /// A sequence k ahead of the expected one (mod 2^32, k < 2^31) is a gap of k lost frames; a
-/// backward jump or a repeat is a
-/// restart (the device was reset), after which time unwrapping starts again.
+/// backward jump or a repeat is a restart (the device was reset), after which time unwrapping
+/// starts again. The time wraps when it is smaller than the last one: a wrap of 2^32 us.
 class SequenceTracker {
   public:
     /// Accounts for one valid sample; returns its unwrapped time in microseconds.
     std::uint64_t accept(std::uint32_t sequence, std::uint32_t time_us, DecodeStats& stats);
+
+    /// For lines without a CRC (text mode): a sample whose sequence moves forward but whose time
+    /// is more than 2^31 us behind the last one (mod 2^32, RFC 1982 serial-number order) is not a
+    /// wrap but a damaged time field (a dropped digit on an overrun UART). Returns the problem,
+    /// or nullptr when `time_us` is in order. A damaged sample is not to be accepted; the time
+    /// resynchronises on it, so one bad digit costs one line, not every later timestamp.
+    const char* reject_backward_time(std::uint32_t sequence, std::uint32_t time_us);
 
   private:
     bool have_last_ = false;

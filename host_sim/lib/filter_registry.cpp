@@ -1,5 +1,8 @@
 #include "host_sim/lib/filter_registry.hpp"
 
+#include <cfloat>
+#include <cmath>
+
 #include "fusion/filter/classic.hpp"
 #include "fusion/filter/robust.hpp"
 #include "host_sim/lib/cli.hpp"
@@ -119,6 +122,10 @@ template <class Filter>
 std::unique_ptr<AnyFilter> build(const FilterOptions& o, std::string& error) {
     typename Filter::Settings s;
     if (o.beta) {
+        if (!(std::fabs(*o.beta) <= static_cast<double>(FLT_MAX))) {
+            error = "beta " + std::to_string(*o.beta) + " is out of the float range";
+            return nullptr;
+        }
         s.beta = static_cast<float>(*o.beta);
     }
     if constexpr (std::is_same_v<typename Filter::Settings, fusion::filter::RobustSettings>) {

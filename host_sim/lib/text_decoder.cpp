@@ -188,6 +188,9 @@ void TextLineDecoder::line_done(bool lenient) {
     } else {
         problem = parse(s, time_us);
         if (problem == nullptr) {
+            problem = sequence_.reject_backward_time(s.sequence, time_us);
+        }
+        if (problem == nullptr) {
             s.time_us = sequence_.accept(s.sequence, time_us, stats_);
             ++stats_.frames;
             if (sinks_.sample) {

@@ -113,6 +113,22 @@ TEST(Application, CountsSamplesLostBetweenReadsAndFlagsTheNextFrame) {
     EXPECT_NE(all_flags(rig.uart.bytes) & protocol::status::kSamplesMissed, 0);
 }
 
+TEST(Application, BringUpBackOffDoublesFrom100MsAndStopsAt5s) {
+    app::AppSettings settings;
+    settings.bring_up_attempts = 20;
+    Rig rig{settings};
+    rig.bus.add({hal::host::BusFault::Kind::AddressNack, 0, 1'000'000}); // no sensor answers
+    const std::uint64_t start = rig.clock.now_us();
+    EXPECT_FALSE(rig.application.bring_up().ok());
+    const std::uint64_t waited_us = rig.clock.now_us() - start;
+    // 100 + 200 + ... + 3200 ms, then 5 s for each of the other 14 waits (the driver's own
+    // probe retries add a little per attempt). Doubling without the cap would be 29 hours and
+    // overflow the 32-bit microsecond wait.
+    const std::uint64_t backoff_us = (6'300ULL + 14ULL * 5'000ULL) * 1000ULL;
+    EXPECT_GE(waited_us, backoff_us);
+    EXPECT_LT(waited_us, backoff_us + 20ULL * 1'000'000ULL);
+}
+
 TEST(Application, AFailedReadGivesNoFrameAndFlagsTheNextOne) {
     Rig rig;
     ASSERT_TRUE(rig.application.bring_up().ok());
@@ -145,15 +161,30 @@ TEST(Application, CommandsSwitchTheModeDividerAndFilterAndRejectGarbage) {
     EXPECT_EQ(run.stats.malformed, 0U);
 }
 
-TEST(Application, RaisesTheDividerUntilTheOutputFitsTheBaudRate) {
+/// Text output of 1 kHz samples at 115200 baud: more than the UART carries.
+app::AppSettings text_at_1khz() {
     app::AppSettings settings;
     settings.sensor.sample_rate_hz = 1000;
     settings.baud = 115200;
     settings.mode = protocol::OutputMode::Text;
-    Rig rig{settings};
+    return settings;
+}
+
+TEST(Application, RaisesTheDividerUntilTheOutputFitsTheBaudRate) {
+    Rig rig{text_at_1khz()};
     // A text line of at most 71 bytes is 710 bits: 162 lines/s at 115200 baud, so 1 kHz needs
     // every 7th sample (docs/protocol.md).
     EXPECT_EQ(rig.application.divider(), 7U);
+}
+
+TEST(Application, RepliesWithTheDividerInForceNotTheOneAskedFor) {
+    Rig rig{text_at_1khz()};
+    StringSource rx{"div 3\ndiv 20\nrate 1000\n"};
+    rig.application.poll_commands(rx);
+    // 3 does not fit 115200 baud at 1 kHz (7 is the least that does, test above); 20 does.
+    EXPECT_NE(rig.uart.bytes.find("ok: divider 7\r\n"), std::string::npos) << rig.uart.bytes;
+    EXPECT_NE(rig.uart.bytes.find("ok: divider 20\r\n"), std::string::npos) << rig.uart.bytes;
+    EXPECT_EQ(rig.application.divider(), 7U); // rate 1000 Hz asks for every sample: raised to 7
 }
 
 TEST(Application, MissedSamplesFollowTheConfiguredPeriod) {
@@ -162,6 +193,22 @@ TEST(Application, MissedSamplesFollowTheConfiguredPeriod) {
     EXPECT_EQ(app::missed_between(7500, 5000), 0U); // 1.5 periods: jitter, not a loss
     EXPECT_EQ(app::missed_between(10000, 5000), 1U);
     EXPECT_EQ(app::missed_between(20000, 5000), 3U);
+}
+
+TEST(Application, MissedSamplesAreTheRoundedPeriodsMinusOneUpToTheLongestGap) {
+    // Against round(dt / period) - 1 in 64 bits, up to the 2^32 - 1 us clamp of step() (a gap
+    // of 71.6 min), for odd and even periods.
+    for (const std::uint32_t period : {5000U, 4999U, 1000U, 3U}) {
+        for (std::uint64_t dt = 0xFFFFFFFFULL; dt > 0xFFFFFFFFULL - 3ULL * period; --dt) {
+            const std::uint64_t want = (dt + period / 2U) / period - 1U;
+            ASSERT_EQ(app::missed_between(static_cast<std::uint32_t>(dt), period), want)
+                << dt << " / " << period;
+        }
+        for (std::uint32_t dt = period + period / 2U + 1U; dt < 20U * period; dt += 7U) {
+            const std::uint64_t want = (std::uint64_t{dt} + period / 2U) / period - 1U;
+            ASSERT_EQ(app::missed_between(dt, period), want) << dt << " / " << period;
+        }
+    }
 }
 
 TEST(Application, CalibratesAtStartWhenAskedAndTheSensorIsStill) {

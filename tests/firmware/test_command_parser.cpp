@@ -61,7 +61,9 @@ TEST(CommandParser, ParsesCalibrationWithASampleCount) {
     EXPECT_EQ(c.kind, CommandKind::Calibrate);
     EXPECT_EQ(c.count, 2000U);
     EXPECT_EQ(error("cal 0\n"), CommandError::NumberOutOfRange);
-    EXPECT_EQ(error("cal 1000001\n"), CommandError::NumberOutOfRange);
+    EXPECT_EQ(error("cal 1\n"), CommandError::NumberOutOfRange); // the driver needs two
+    EXPECT_EQ(command("cal 5000\n").count, 5000U);
+    EXPECT_EQ(error("cal 5001\n"), CommandError::NumberOutOfRange); // app::kMaxCalibrationSamples
     EXPECT_EQ(error("cal 12x\n"), CommandError::InvalidNumber);
 }
 

@@ -36,13 +36,19 @@ TEST(CompactAtan2f, IsWithinThreeUlpOfTheExactValueOnRandomPairs) {
     // Uniform on the bit patterns of finite floats: every exponent, both signs.
     std::uniform_int_distribution<std::uint32_t> bits{0U, 0x7F7FFFFFU};
     std::uniform_real_distribution<float> unit{-1.0f, 1.0f};
+    // Ratios just above tan(pi/8) and near 1, where the reduction by pi/4 is least accurate.
+    std::uniform_real_distribution<float> band{0.40f, 0.52f};
+    std::uniform_real_distribution<float> near_one{0.9f, 1.1f};
     double worst = 0.0;
     for (int i = 0; i < 1'000'000; ++i) {
         float y = 0.0f;
         float x = 0.0f;
-        if (i % 2 == 0) { // quaternion-like components: the firmware's inputs
+        if (i % 4 == 0) { // quaternion-like components: the firmware's inputs
             y = unit(rng);
             x = unit(rng);
+        } else if (i % 4 == 1) {
+            x = unit(rng);
+            y = x * ((i & 8) != 0 ? band(rng) : near_one(rng));
         } else {
             y = from_bits(bits(rng) | ((i & 2) != 0 ? 0x80000000U : 0U));
             x = from_bits(bits(rng) | ((i & 4) != 0 ? 0x80000000U : 0U));

@@ -11,3 +11,32 @@ add_test(NAME imu_sim.replay.broad02_classic
                  -o ${CMAKE_CURRENT_BINARY_DIR}/replay_broad02_classic.csv)
 set_tests_properties(imu_sim.replay.broad02_classic PROPERTIES
     FIXTURES_SETUP replay_broad02 PASS_REGULAR_EXPRESSION "53240 estimates")
+
+# A bus that stays stuck after a failed recovery: the driver gives up, and the replay must stop
+# with the line of the first record it could not replay (not wait for the rest for ever), on the
+# host and in the emulated image (exit status 5 of firmware/app/replay_main.cpp).
+set(_stuck ${TEST_DATA_DIR}/traces/stuck_after_recovery.trace)
+add_test(NAME imu_sim.replay.stuck_bus_fails COMMAND imu-sim replay ${_stuck} -o stuck.csv)
+set_tests_properties(imu_sim.replay.stuck_bus_fails PROPERTIES WILL_FAIL TRUE TIMEOUT 30)
+add_test(NAME imu_sim.replay.stuck_bus_names_line COMMAND imu-sim replay ${_stuck} -o stuck.csv)
+set_tests_properties(imu_sim.replay.stuck_bus_names_line PROPERTIES TIMEOUT 30
+    PASS_REGULAR_EXPRESSION "stuck_after_recovery.trace:48: the driver gave up .*2 records not replayed")
+set(_stuck_elf ${PROJECT_SOURCE_DIR}/build/qemu-netduinoplus2/firmware/boards/replay-fw.elf)
+if(EXISTS ${_stuck_elf}) # built first by toolchain/test.sh
+    add_test(NAME imu_sim.qemu.stuck_bus_fails
+             COMMAND imu-sim qemu --board netduinoplus2 --elf ${_stuck_elf} --timeout 60 ${_stuck}
+                     -o stuck_qemu.csv)
+    set_tests_properties(imu_sim.qemu.stuck_bus_fails PROPERTIES WILL_FAIL TRUE TIMEOUT 90
+                         LABELS qemu)
+    add_test(NAME imu_sim.qemu.stuck_bus_names_reason
+             COMMAND imu-sim qemu --board netduinoplus2 --elf ${_stuck_elf} --timeout 60 ${_stuck}
+                     -o stuck_qemu.csv)
+    set_tests_properties(imu_sim.qemu.stuck_bus_names_reason PROPERTIES TIMEOUT 90 LABELS qemu
+        PASS_REGULAR_EXPRESSION "status 5 \\(the driver gave up: bus stuck after a failed recovery\\)")
+endif()
+
+# A gain beyond the float range is an error, not an undefined conversion.
+add_test(NAME imu_sim.replay.beta_out_of_float_range
+         COMMAND imu-sim replay ${_broad} --filter classic --beta 1e300 -o beta.csv)
+set_tests_properties(imu_sim.replay.beta_out_of_float_range PROPERTIES
+    PASS_REGULAR_EXPRESSION "--beta 1e\\+300: out of the float range")

@@ -63,9 +63,10 @@ TEST(TextDecoder, RoundTripsFirmwareLinesWithAndWithoutEulerAngles) {
     std::vector<protocol::Sample> sent;
     std::string bytes;
     const std::uint32_t first = any(rng);
+    const std::uint32_t t0 = any(rng); // times advance 5 ms per line and may wrap 2^32
     for (std::uint32_t k = 0; k < 400; ++k) {
         sent.push_back({first + k,
-                        any(rng),
+                        t0 + 5000U * k,
                         {q(rng), q(rng), q(rng), q(rng)},
                         static_cast<std::uint8_t>(any(rng) & 0xFFU)});
         const protocol::EulerDeg e{angle(rng), angle(rng), std::numeric_limits<float>::quiet_NaN()};
@@ -113,6 +114,28 @@ TEST(TextDecoder, RejectsEachKindOfBrokenLine) {
         EXPECT_EQ(c.stats.garbage_bytes, line.size() - 2U) << line;
         EXPECT_FALSE(c.stats.first_problem.empty());
     }
+}
+
+TEST(TextDecoder, DropsALineWhoseTimeGoesBackInsteadOfUnwrappingEveryLaterTime) {
+    // Line 101 lost a digit of its time (an overrun UART): without a CRC, only the order tells.
+    const Collected c = decode("100,1000000,1.0,0.0,0.0,0.0,0\n"
+                               "101,101000,1.0,0.0,0.0,0.0,0\n"
+                               "102,1020000,1.0,0.0,0.0,0.0,0\n"
+                               "103,1030000,1.0,0.0,0.0,0.0,0\n");
+    ASSERT_EQ(c.samples.size(), 3U);
+    EXPECT_EQ(c.samples[1].time_us, 1'020'000U); // not 2^32 + 1'020'000
+    EXPECT_EQ(c.samples[2].time_us, 1'030'000U);
+    EXPECT_EQ(c.stats.malformed, 1U);
+    EXPECT_NE(c.stats.first_problem.find("time_us goes back"), std::string::npos)
+        << c.stats.first_problem;
+}
+
+TEST(TextDecoder, StillUnwrapsTheRealWrapOfTheMicrosecondClock) {
+    const Collected c = decode("7,4294960000,1.0,0.0,0.0,0.0,0\n"
+                               "8,2704,1.0,0.0,0.0,0.0,0\n");
+    ASSERT_EQ(c.samples.size(), 2U);
+    EXPECT_EQ(c.samples[1].time_us, (std::uint64_t{1} << 32U) + 2704U);
+    EXPECT_EQ(c.stats.malformed, 0U);
 }
 
 TEST(TextDecoder, ReportsHashLinesAsMessages) {

@@ -66,6 +66,14 @@ TEST(FilterRegistry, SettingsOverridesChangeTheFilterAndUnknownNamesAreErrors) {
     EXPECT_NE(err.find("unknown setting 'nope'"), std::string::npos) << err;
 }
 
+TEST(FilterRegistry, RejectsAGainBeyondTheFloatRange) {
+    imu_sim::FilterOptions o;
+    o.beta = 1e300;
+    std::string err;
+    EXPECT_EQ(imu_sim::make_filter(o, err), nullptr);
+    EXPECT_NE(err.find("out of the float range"), std::string::npos) << err;
+}
+
 TEST(FilterRegistry, KnowsTheFourNamesAndRejectsOthers) {
     for (const char* n : {"classic", "robust", "classic-fixed", "robust-fixed"}) {
         const auto k = imu_sim::filter_from_name(n);

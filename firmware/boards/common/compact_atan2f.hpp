@@ -1,10 +1,12 @@
 #pragma once
 // A small single-precision atan2 for the firmware images' Euler output, in place of newlib's
-// atan2f + atanf (756 bytes on the M4F). Error within 3 ulp of the exact value (measured worst
-// 2.34 ulp: tests/firmware/test_compact_atan2f.cpp checks a million seeded pairs against the
-// double-precision library; newlib's is within 1-2), far below the output's resolution, the C99
-// Annex F.9.1.4 special values (signed zeros, infinities, NaN), and exact where the Euler
-// extraction needs it: atan2(+-0, x > 0) = +-0 and atan2(y > 0, 0) = the float nearest pi/2.
+// atan2f + atanf (756 bytes on the M4F). Properties (tests/firmware/test_compact_atan2f.cpp):
+// - within 3 ulp of the exact value, measured worst 2.52 ulp just above tan(pi/8), over a
+//   million seeded pairs (a quarter of them in that band and near 1) against the
+//   double-precision library; newlib's is within 1-2, both far below the output's resolution;
+// - the C99 Annex F.9.1.4 special values (signed zeros, infinities, NaN);
+// - exact where the Euler extraction needs it: atan2(+-0, x > 0) = +-0 and atan2(y > 0, 0) =
+//   the float nearest pi/2.
 //
 // Method: t = min(|y|, |x|) / max(|y|, |x|) in [0, 1]; above tan(pi/8), atan t = pi/4 +
 // atan((t - 1) / (t + 1)) (pi/4 as a float plus its rounding error) brings the argument into
