@@ -83,19 +83,23 @@ template <class T> constexpr Mat3<T> to_matrix(const Quaternion<T>& q) {
 /// Unit quaternion of a rotation matrix by Shepperd's method (S. W. Shepperd, "Quaternion from
 /// rotation matrix", J. Guidance and Control 1(3), 1978; also Buss & Fillmore): of the four
 /// quantities 4w^2 = 1 + tr, 4x^2 = 1 + 2 m00 - tr, 4y^2 = 1 + 2 m11 - tr, 4z^2 = 1 + 2 m22 - tr
-/// (which sum to 4, so the largest is >= 1) take the largest, say 4x^2. The off-diagonal sums and
-/// differences give the other components times 4x (m21 - m12 = 4wx, m01 + m10 = 4xy, ...), so
-/// p = (m21 - m12, 4x^2, m01 + m10, m02 + m20) = 4x q and q = p / |p|: one square root, no
-/// division by a small number. Normalising |p| also makes slightly non-orthonormal input
-/// (accumulated rounding, a matrix printed with 6 digits) yield the nearby unit quaternion.
-/// The result has w >= 0.
+/// take one that is >= 1, say 4x^2. The off-diagonal sums and differences give the other
+/// components times 4x (m21 - m12 = 4wx, m01 + m10 = 4xy, ...), so p = (m21 - m12, 4x^2, m01 + m10,
+/// m02 + m20) = 4x q and q = p / |p|: one square root, no division by a small number. The choice
+/// (Shoemake 1987, as in Eigen): w when tr > 0 (then 4w^2 > 1), else the largest diagonal element,
+/// whose 4x^2 >= 1 - tr / 3 >= 1; one comparison for the common case instead of Shepperd's three.
+/// Normalising |p| also makes slightly non-orthonormal input (accumulated rounding, a matrix
+/// printed with 6 digits) yield the nearby unit quaternion. The result has w >= 0.
 template <class T> Quaternion<T> from_matrix(const Mat3<T>& r) {
     const T d0 = r.m[0][0], d1 = r.m[1][1], d2 = r.m[2][2];
     const T tr = d0 + d1 + d2;
+    if (tr > T(0)) {
+        const Quaternion<T> p{T(1) + tr, r.m[2][1] - r.m[1][2], r.m[0][2] - r.m[2][0],
+                              r.m[1][0] - r.m[0][1]};
+        return p * (T(1) / detail::sqrt(p.squared_norm())); // p.w > 1
+    }
     Quaternion<T> p{};
-    if (tr >= d0 && tr >= d1 && tr >= d2) {
-        p = {T(1) + tr, r.m[2][1] - r.m[1][2], r.m[0][2] - r.m[2][0], r.m[1][0] - r.m[0][1]};
-    } else if (d0 >= d1 && d0 >= d2) {
+    if (d0 >= d1 && d0 >= d2) {
         p = {r.m[2][1] - r.m[1][2], T(1) + d0 - d1 - d2, r.m[0][1] + r.m[1][0],
              r.m[0][2] + r.m[2][0]};
     } else if (d1 >= d2) {

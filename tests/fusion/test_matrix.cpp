@@ -105,6 +105,31 @@ TEST(AxisRotationMatrix, TurnsEachAxisNinetyDegreesLikeEigen) {
     EXPECT_NEAR(rz(0, 1), -1.0, 1e-16);
 }
 
+TEST(MatrixToQuaternion, IsAccurateOnBothSidesOfItsTraceTest) {
+    // w is taken when tr > 0, even where a diagonal element is larger (Shepperd would take that
+    // one): rotations near 120 deg (tr = 1 + 2 cos(angle) = 0) and between 90 and 115 deg about
+    // a near-coordinate axis (tr > 0 but m00 ~ 1 > tr), in double against Eigen and the input.
+    Rng rng;
+    int w_case = 0, diagonal_case = 0;
+    for (int n = 0; n < kCases; ++n) {
+        const double angle = n % 2 == 0 ? 2 * fusion::pi_v<double> / 3 + rng.uniform(-1e-9, 1e-9)
+                                        : rng.uniform(fusion::pi_v<double> / 2, 2.0);
+        const Vec3d axis =
+            n % 2 == 0 ? rng.unit_vector() : (Vec3d{1.0, 0.0, 0.0} + rng.vector(0.1)).normalized();
+        const Quaterniond q = fusion::from_axis_angle(axis, angle);
+        const Mat3d m = fusion::to_matrix(q);
+        ++(m.trace() > 0.0 ? w_case : diagonal_case);
+        const Quaterniond back = fusion::from_matrix(m);
+        ASSERT_NEAR(back.norm(), 1.0, 1e-15);
+        ASSERT_GE(back.w, 0.0);
+        ASSERT_LT(maths_test::orientation_diff(back, q), 1e-14);
+        const Quaterniond e = maths_test::from_eigen(Eigen::Quaterniond(to_eigen(m)));
+        ASSERT_LT(maths_test::orientation_diff(back, e), 1e-14);
+    }
+    EXPECT_GT(w_case, kCases / 10);
+    EXPECT_GT(diagonal_case, kCases / 10);
+}
+
 TEST(MatrixToQuaternionFloat, RoundTripsToFloatPrecision) {
     Rng rng;
     for (int n = 0; n < kCases; ++n) {
