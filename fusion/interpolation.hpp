@@ -76,7 +76,11 @@ Quaternion<T> slerp(const Quaternion<T>& a, const Quaternion<T>& b, T t,
     const T d = raw * sign; // cos(Omega)
     const bool far = d < T(0);
     const T near_sign = far ? -sign : sign; // near_sign * b is b'
-    const T h2 = (a - b * near_sign).squared_norm() / T(4);
+    // |a - b'|^2 / 4 component by component (the same sums as (a - b').squared_norm(), without
+    // the temporaries that -Os builds as calls)
+    const T ew = a.w - b.w * near_sign, ex = a.x - b.x * near_sign;
+    const T ey = a.y - b.y * near_sign, ez = a.z - b.z * near_sign;
+    const T h2 = (ew * ew + ex * ex + ey * ey + ez * ez) / T(4);
     const T h = detail::sqrt(h2); // sin(phi / 2)
     if (far && !(h > detail::epsilon<T>())) {
         const Quaternion<T> p = a * Quaternion<T>{T(0), T(1), T(0), T(0)}; // unit, a . p = 0
