@@ -69,11 +69,13 @@ template <class T> Mat3<T> axis_rotation_matrix(int axis, T angle_rad) {
 /// Rotation matrix of a unit quaternion (Sola 2017 eq. 115): v_earth = R v_sensor.
 /// q and -q give the same matrix (every term is quadratic in q).
 template <class T> constexpr Mat3<T> to_matrix(const Quaternion<T>& q) {
-    // Doubling first (exact) saves six multiplies: (2x) y == 2 (x y) bit for bit.
+    // Doubling first (exact) saves six multiplies: (2x) y == 2 (x y) bit for bit, and so
+    // (2y) x == (2x) y. The products are in Eigen's order, which lets GCC allocate registers as
+    // it does for Eigen (four fewer moves on x86-64; the values are the same).
     const T tx = T(2) * q.x, ty = T(2) * q.y, tz = T(2) * q.z;
-    const T txx = tx * q.x, tyy = ty * q.y, tzz = tz * q.z;
-    const T txy = tx * q.y, txz = tx * q.z, tyz = ty * q.z;
     const T twx = tx * q.w, twy = ty * q.w, twz = tz * q.w;
+    const T txx = tx * q.x, txy = ty * q.x, txz = tz * q.x;
+    const T tyy = ty * q.y, tyz = tz * q.y, tzz = tz * q.z;
     const T one = T(1);
     return {{{one - (tyy + tzz), txy - twz, txz + twy},
              {txy + twz, one - (txx + tzz), tyz - twx},
