@@ -6,8 +6,6 @@
 // sample CSV at full precision (host_sim/lib/filter_replay.hpp), with --set overrides.
 #include <unistd.h>
 
-#include <cfloat>
-#include <cmath>
 #include <cstdio>
 #include <optional>
 #include <string>
@@ -47,12 +45,12 @@ int run_through_app(const std::string& in, const imu_sim::FilterOptions& options
         };
     }
     if (options.beta) {
-        if (!(std::fabs(*options.beta) <= static_cast<double>(FLT_MAX))) {
+        app.beta = imu_sim::cli::to_float(*options.beta);
+        if (!app.beta) {
             std::fprintf(stderr, "imu-sim replay: --beta %g: out of the float range\n",
                          *options.beta);
             return 2;
         }
-        app.beta = static_cast<float>(*options.beta);
     }
     auto result = imu_sim::replay_through_app(*loaded.trace, in, app);
     imu_sim::use_row_times(loaded, result.rows);

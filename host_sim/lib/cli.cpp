@@ -2,6 +2,7 @@
 
 #include <cctype>
 #include <cerrno>
+#include <cfloat>
 #include <cmath>
 #include <cstdlib>
 
@@ -135,6 +136,13 @@ std::optional<double> parse_double(const std::string& text) {
         return std::nullopt;
     }
     return value;
+}
+
+std::optional<float> to_float(double v) {
+    if (!(std::fabs(v) <= static_cast<double>(FLT_MAX))) {
+        return std::nullopt;
+    }
+    return static_cast<float>(v);
 }
 
 std::optional<long long> parse_int(const std::string& text) {

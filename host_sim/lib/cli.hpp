@@ -52,6 +52,9 @@ class Parser {
 
 /// Parses a whole decimal/float number; nullopt when text is not exactly one finite number.
 std::optional<double> parse_double(const std::string& text);
+/// v as a float when it is within the float range (the conversion of a larger double is
+/// undefined behaviour); nullopt otherwise, e.g. for a gain of 1e300.
+std::optional<float> to_float(double v);
 /// Parses a whole decimal integer (optionally 0x-prefixed hex; a leading 0 is still decimal);
 /// nullopt when not exactly one.
 std::optional<long long> parse_int(const std::string& text);

@@ -1,7 +1,6 @@
 #include "host_sim/lib/filter_registry.hpp"
 
-#include <cfloat>
-#include <cmath>
+#include <optional>
 
 #include "fusion/filter/classic.hpp"
 #include "fusion/filter/robust.hpp"
@@ -122,11 +121,12 @@ template <class Filter>
 std::unique_ptr<AnyFilter> build(const FilterOptions& o, std::string& error) {
     typename Filter::Settings s;
     if (o.beta) {
-        if (!(std::fabs(*o.beta) <= static_cast<double>(FLT_MAX))) {
+        const std::optional<float> beta = cli::to_float(*o.beta);
+        if (!beta) {
             error = "beta " + std::to_string(*o.beta) + " is out of the float range";
             return nullptr;
         }
-        s.beta = static_cast<float>(*o.beta);
+        s.beta = *beta;
     }
     if constexpr (std::is_same_v<typename Filter::Settings, fusion::filter::RobustSettings>) {
         s.gyro_range_dps = static_cast<float>(o.gyro_range_dps);

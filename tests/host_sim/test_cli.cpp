@@ -1,6 +1,8 @@
 // host_sim/lib/cli.hpp number parsing: what a user types on the command line.
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include "host_sim/lib/cli.hpp"
 
 namespace {
@@ -21,6 +23,14 @@ TEST(CliParseInt, ReadsHexOnlyAfter0x) {
     EXPECT_FALSE(parse_int("68h"));
     EXPECT_FALSE(parse_int("0x"));
     EXPECT_FALSE(parse_int("1e3"));
+}
+
+TEST(CliToFloat, ConvertsWithinTheFloatRangeOnly) {
+    EXPECT_EQ(imu_sim::cli::to_float(0.041), 0.041f);
+    EXPECT_EQ(imu_sim::cli::to_float(-3.0e38), -3.0e38f);
+    EXPECT_FALSE(imu_sim::cli::to_float(1e300));
+    EXPECT_FALSE(imu_sim::cli::to_float(-1e39));
+    EXPECT_FALSE(imu_sim::cli::to_float(std::numeric_limits<double>::quiet_NaN()));
 }
 
 TEST(CliParseInt, RejectsBlanksAndOverflow) {
