@@ -9,9 +9,11 @@
 // re-initialises the sensor (whole bring-up, `boot_attempts` tries).
 #include <cstddef>
 #include <cstdint>
+#include <type_traits>
 
 #include "drivers/mpu6050/bring_up.hpp"
 #include "drivers/mpu6050/config.hpp"
+#include "drivers/mpu6050/driver_settings.hpp"
 #include "drivers/mpu6050/errors.hpp"
 #include "drivers/mpu6050/family.hpp"
 #include "drivers/mpu6050/health.hpp"
@@ -47,25 +49,30 @@ struct Sample {
 inline constexpr std::int16_t TEMP_RAW_MIN = -26020;
 inline constexpr std::int16_t TEMP_RAW_MAX = 16480;
 
-template <class Bus, class Clock> class Mpu6050 {
+/// `Settings`: RuntimeSettings (the default) or FixedSettings<kConfig> (driver_settings.hpp).
+template <class Bus, class Clock, class Settings = RuntimeSettings> class Mpu6050 {
     static_assert(hal::is_i2c_bus_v<Bus>, "Bus must satisfy hal::is_i2c_bus (hal/i2c.hpp)");
     static_assert(hal::is_clock_v<Clock>, "Clock must satisfy hal::is_clock (hal/clock.hpp)");
 
   public:
+    /// With RuntimeSettings: the configuration and timing given here.
+    template <class S = Settings, std::enable_if_t<!S::kFixed, int> = 0>
     Mpu6050(Bus& bus, Clock& clock, const Config& config = {}, const BringUpTiming& timing = {})
-        : io_{bus, config.address, health_}, clock_{clock}, config_{config},
-          table_{make_register_table(config)}, timing_{timing} {}
+        : io_{bus, config.address, health_}, clock_{clock}, settings_{config, timing} {}
+    /// With FixedSettings: the configuration and timing are the type's.
+    template <class S = Settings, std::enable_if_t<S::kFixed, int> = 0>
+    Mpu6050(Bus& bus, Clock& clock) : io_{bus, S::config.address, health_}, clock_{clock} {}
 
     // --- bring-up -------------------------------------------------------------------------
     /// Blocking bring-up: runs the state machine to the end, up to `boot_attempts` times.
     Status init() {
-        if (!is_valid(config_)) {
+        if (!is_valid(config())) {
             return fail(ErrorCode::InvalidConfig);
         }
         Error last{ErrorCode::NotReady};
-        for (std::uint8_t attempt = 0; attempt < config_.boot_attempts; ++attempt) {
+        for (std::uint8_t attempt = 0; attempt < config().boot_attempts; ++attempt) {
             start_bring_up();
-            const std::uint32_t limit = max_bring_up_steps(config_.probe_attempts, timing_);
+            const std::uint32_t limit = max_bring_up_steps(config().probe_attempts, timing());
             BringUpStep s{BringUpStep::Kind::Pending, 0, last};
             for (std::uint32_t i = 0; i < limit && s.kind == BringUpStep::Kind::Pending; ++i) {
                 s = step();
@@ -107,7 +114,7 @@ template <class Bus, class Clock> class Mpu6050 {
         if (part == Part::Unknown) {
             return fail(ErrorCode::UnknownDevice, addr(Reg::WHO_AM_I), who.value());
         }
-        if (!config_.accept.contains(part)) {
+        if (!config().accept.contains(part)) {
             return fail(ErrorCode::RejectedDevice, addr(Reg::WHO_AM_I), who.value());
         }
         return device_;
@@ -120,7 +127,7 @@ template <class Bus, class Clock> class Mpu6050 {
         if (const Status s = service(); !s.ok()) {
             return hal::Err<Error>{s.error()};
         }
-        if (++reads_since_check_ >= config_.check_every_reads) {
+        if (++reads_since_check_ >= config().check_every_reads) {
             reads_since_check_ = 0;
             if (const Status c = check_next(); !c.ok()) {
                 return failed_read(c.error());
@@ -137,7 +144,7 @@ template <class Bus, class Clock> class Mpu6050 {
     /// INT_STATUS.DATA_RDY_INT first (needs `interrupt.data_ready`; the read clears it), so
     /// polling faster than the sample rate never returns the same sample twice.
     Result<Sample> read_new() {
-        if (!config_.interrupt.data_ready) {
+        if (!config().interrupt.data_ready) {
             return fail(ErrorCode::InvalidConfig, addr(Reg::INT_ENABLE));
         }
         if (const Status s = service(); !s.ok()) {
@@ -171,8 +178,8 @@ template <class Bus, class Clock> class Mpu6050 {
 
     /// Turns a raw chip-frame sample into a delivered one (remap, ranges, time stamp).
     [[nodiscard]] Sample deliver(const RawSample& chip) const {
-        const RawSample board = config_.remap.apply(chip);
-        return Sample{board, clock_.now_us(), config_.accel_range, config_.gyro_range,
+        const RawSample board = config().remap.apply(chip);
+        return Sample{board, clock_.now_us(), config().accel_range, config().gyro_range,
                       device_.family == Family::Mpu6500};
     }
 
@@ -229,7 +236,7 @@ template <class Bus, class Clock> class Mpu6050 {
 
     /// Reads table entry `i` back; a mismatch marks the device for re-initialisation.
     Status check_entry(std::size_t i) {
-        const RegisterSetting& e = table_[i % REGISTER_TABLE_SIZE];
+        const RegisterSetting& e = table()[i % REGISTER_TABLE_SIZE];
         const auto v = io_.read(e.reg);
         if (!v.ok()) {
             return hal::Err<Error>{v.error()};
@@ -273,19 +280,20 @@ template <class Bus, class Clock> class Mpu6050 {
     Health& health_counters() { return health_; }
     [[nodiscard]] const Health& health() const { return health_; }
     [[nodiscard]] const DeviceInfo& device() const { return device_; }
-    [[nodiscard]] const Config& config() const { return config_; }
-    [[nodiscard]] const RegisterTable& table() const { return table_; }
+    [[nodiscard]] const Config& config() const { return settings_.config; }
+    [[nodiscard]] const RegisterTable& table() const { return settings_.table; }
+    [[nodiscard]] const BringUpTiming& timing() const { return settings_.timing; }
     [[nodiscard]] BringUpState state() const { return state_; }
     [[nodiscard]] bool ready() const { return state_ == BringUpState::Ready; }
     /// Microseconds between samples at the achieved rate.
     [[nodiscard]] std::uint32_t sample_period_us() const {
-        const std::uint8_t dlpf = effective_dlpf(config_);
+        const std::uint8_t dlpf = effective_dlpf(config());
         return static_cast<std::uint32_t>((1'000'000u / gyro_output_rate_hz(dlpf)) *
-                                          (1u + smplrt_div_for(config_.sample_rate_hz, dlpf)));
+                                          (1u + smplrt_div_for(config().sample_rate_hz, dlpf)));
     }
     /// Counts a failed read; after `reinit_after_failures` in a row the device is re-initialised.
     Error note_failure(const Error& e) {
-        if (++health_.consecutive_failures >= config_.reinit_after_failures) {
+        if (++health_.consecutive_failures >= config().reinit_after_failures) {
             health_.consecutive_failures = 0;
             state_ = BringUpState::Failed;
         }
@@ -331,9 +339,7 @@ template <class Bus, class Clock> class Mpu6050 {
 
     RegisterIo<Bus> io_;
     Clock& clock_;
-    Config config_;
-    RegisterTable table_;
-    BringUpTiming timing_;
+    Settings settings_;
     Health health_{};
     DeviceInfo device_{};
     BringUpState state_ = BringUpState::Idle;

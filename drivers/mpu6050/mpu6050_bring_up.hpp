@@ -4,7 +4,8 @@
 
 namespace mpu6050 {
 
-template <class Bus, class Clock> BringUpStep Mpu6050<Bus, Clock>::step() {
+template <class Bus, class Clock, class Settings>
+BringUpStep Mpu6050<Bus, Clock, Settings>::step() {
     switch (state_) {
     case BringUpState::Idle:
     case BringUpState::Failed: start_bring_up(); return pending(BringUpState::Probe, 0);
@@ -16,17 +17,17 @@ template <class Bus, class Clock> BringUpStep Mpu6050<Bus, Clock>::step() {
         if (p.ok()) {
             return pending(BringUpState::Reset, 0);
         }
-        if (health_.fatal || ++attempt_ >= config_.probe_attempts) {
+        if (health_.fatal || ++attempt_ >= config().probe_attempts) {
             return failed(p.error());
         }
-        return pending(BringUpState::Probe, timing_.probe_retry_us);
+        return pending(BringUpState::Probe, timing().probe_retry_us);
     }
     case BringUpState::Reset:
         if (const Status s = io_.write(Reg::PWR_MGMT_1, pwr_mgmt_1::DEVICE_RESET); !s.ok()) {
             return failed(s);
         }
         reset_started_us_ = clock_.now_us();
-        return pending(BringUpState::WaitReset, timing_.reset_wait_us);
+        return pending(BringUpState::WaitReset, timing().reset_wait_us);
     case BringUpState::WaitReset: {
         // A device in reset may not answer: a failed poll is counted and polled again until the
         // limit; only a good read of exactly 0x40 (asleep, reset done) ends the wait.
@@ -37,11 +38,11 @@ template <class Bus, class Clock> BringUpStep Mpu6050<Bus, Clock>::step() {
         if (v.ok() && v.value() == RESET_VALUE_PWR_MGMT_1) {
             return pending(BringUpState::PathReset, 0);
         }
-        if (clock_.now_us() - reset_started_us_ >= timing_.reset_limit_us) {
+        if (clock_.now_us() - reset_started_us_ >= timing().reset_limit_us) {
             return failed(Error{ErrorCode::ResetTimeout, hal::I2cError::AddressNack,
                                 addr(Reg::PWR_MGMT_1), v.ok() ? v.value() : std::uint8_t{0}});
         }
-        return pending(BringUpState::WaitReset, timing_.reset_poll_us);
+        return pending(BringUpState::WaitReset, timing().reset_poll_us);
     }
     case BringUpState::PathReset: {
         const auto all = static_cast<std::uint8_t>(signal_path_reset::GYRO_RESET |
@@ -50,21 +51,21 @@ template <class Bus, class Clock> BringUpStep Mpu6050<Bus, Clock>::step() {
         if (const Status s = io_.write(Reg::SIGNAL_PATH_RESET, all); !s.ok()) {
             return failed(s);
         }
-        return pending(BringUpState::Wake, timing_.path_reset_wait_us);
+        return pending(BringUpState::Wake, timing().path_reset_wait_us);
     }
     case BringUpState::Wake:
-        if (const Status s = io_.write(Reg::PWR_MGMT_1, table_[TABLE_PWR_MGMT_1].set); !s.ok()) {
+        if (const Status s = io_.write(Reg::PWR_MGMT_1, table()[TABLE_PWR_MGMT_1].set); !s.ok()) {
             return failed(s);
         }
-        return pending(BringUpState::Power2, timing_.wake_wait_us);
+        return pending(BringUpState::Power2, timing().wake_wait_us);
     case BringUpState::Power2:
-        if (const Status s = io_.write(Reg::PWR_MGMT_2, table_[TABLE_PWR_MGMT_2].set); !s.ok()) {
+        if (const Status s = io_.write(Reg::PWR_MGMT_2, table()[TABLE_PWR_MGMT_2].set); !s.ok()) {
             return failed(s);
         }
         index_ = TABLE_FIRST_CONFIG;
         return pending(BringUpState::Configure, 0);
     case BringUpState::Configure: {
-        const RegisterSetting& e = table_[index_];
+        const RegisterSetting& e = table()[index_];
         if (const Status s = io_.write(e.reg, e.set); !s.ok()) {
             return failed(s);
         }
@@ -81,7 +82,7 @@ template <class Bus, class Clock> BringUpStep Mpu6050<Bus, Clock>::step() {
         index_ = 0;
         return pending(BringUpState::Fifo, 0);
     case BringUpState::Fifo: {
-        if (!config_.fifo) {
+        if (!config().fifo) {
             index_ = 0;
             return pending(BringUpState::Verify, 0);
         }
@@ -94,9 +95,9 @@ template <class Bus, class Clock> BringUpStep Mpu6050<Bus, Clock>::step() {
         const Write sequence[5] = {
             {Reg::USER_CTRL, 0, 0},
             {Reg::FIFO_EN, 0, 0},
-            {Reg::USER_CTRL, user_ctrl::FIFO_RESET, timing_.fifo_reset_wait_us},
-            {Reg::FIFO_EN, table_[TABLE_FIFO_EN].set, 0},
-            {Reg::USER_CTRL, table_[TABLE_USER_CTRL].set, 0},
+            {Reg::USER_CTRL, user_ctrl::FIFO_RESET, timing().fifo_reset_wait_us},
+            {Reg::FIFO_EN, table()[TABLE_FIFO_EN].set, 0},
+            {Reg::USER_CTRL, table()[TABLE_USER_CTRL].set, 0},
         };
         const Write& w = sequence[index_];
         if (const Status s = io_.write(w.reg, w.value); !s.ok()) {
@@ -110,7 +111,7 @@ template <class Bus, class Clock> BringUpStep Mpu6050<Bus, Clock>::step() {
         return pending(BringUpState::Verify, 0);
     }
     case BringUpState::Verify: {
-        const RegisterSetting& e = table_[index_];
+        const RegisterSetting& e = table()[index_];
         const auto v = io_.read(e.reg);
         if (!v.ok()) {
             return failed(v.error());

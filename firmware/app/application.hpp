@@ -19,6 +19,9 @@
 namespace app {
 
 struct AppSettings {
+    /// The driver configuration, when the driver keeps it at run time (the application's
+    /// SensorSettings = mpu6050::RuntimeSettings). With mpu6050::FixedSettings the sensor
+    /// configuration is the type's and this member is not read.
     mpu6050::Config sensor{};
     protocol::OutputMode mode = protocol::OutputMode::Binary;
     std::uint32_t divider = 1;   ///< send every N-th sample
@@ -58,13 +61,20 @@ constexpr std::uint32_t missed_between(std::uint32_t dt_us, std::uint32_t period
     return whole - 1U + (rest >= period_us - period_us / 2U ? 1U : 0U);
 }
 
-template <class Bus, class Clock, class Uart, class Filters> class Application {
+/// `SensorSettings`: where the driver keeps its configuration
+/// (drivers/mpu6050/driver_settings.hpp): at run time from AppSettings::sensor (the default), or
+/// compile-time constants (the boards).
+template <class Bus, class Clock, class Uart, class Filters,
+          class SensorSettings = mpu6050::RuntimeSettings>
+class Application {
     static_assert(hal::is_byte_sink_v<Uart>, "Uart must be a byte sink (hal/uart.hpp)");
+    using Sensor = mpu6050::Mpu6050<Bus, Clock, SensorSettings>;
 
   public:
     Application(Bus& bus, Clock& clock, Uart& uart, const AppSettings& settings)
-        : clock_{clock}, uart_{uart}, settings_{settings}, sensor_{bus, clock, settings.sensor},
-          period_us_{sample_period_us(settings.sensor)} {
+        : clock_{clock}, uart_{uart}, settings_{settings}, sensor_{make_sensor(bus, clock,
+                                                                               settings.sensor)},
+          period_us_{sample_period_us(sensor_.config())} {
         divider_ = choose_divider(settings.divider);
     }
 
@@ -213,8 +223,17 @@ template <class Bus, class Clock, class Uart, class Filters> class Application {
     [[nodiscard]] std::uint32_t period_us() const { return period_us_; }
 
   private:
+    static Sensor make_sensor(Bus& bus, Clock& clock, const mpu6050::Config& config) {
+        if constexpr (SensorSettings::kFixed) {
+            (void)config;
+            return Sensor{bus, clock};
+        } else {
+            return Sensor{bus, clock, config};
+        }
+    }
+
     SensorRanges ranges() const {
-        return SensorRanges{settings_.sensor.gyro_range, settings_.sensor.accel_range};
+        return SensorRanges{sensor_.config().gyro_range, sensor_.config().accel_range};
     }
 
     std::uint32_t choose_divider(std::uint32_t requested) {
@@ -349,7 +368,7 @@ template <class Bus, class Clock, class Uart, class Filters> class Application {
     Clock& clock_;
     Uart& uart_;
     AppSettings settings_;
-    mpu6050::Mpu6050<Bus, Clock> sensor_;
+    Sensor sensor_;
     Filters filters_{};
     CommandParser parser_{};
     AppCounters counters_{};

@@ -30,7 +30,11 @@ using Filters = app::FixedFilters;
 
 namespace {
 using Clock = hal::cortex_m::SysTickClock;
-using App = app::Application<I2cBus, Clock, hal::stm32::Usart, Filters>;
+/// The sensor configuration of a board is fixed at build time (the driver's defaults: 200 Hz,
+/// +-500 dps, +-4 g, DLPF 98 Hz, no FIFO), so the compiler drops what it does not use.
+constexpr mpu6050::Config kSensor{};
+using App =
+    app::Application<I2cBus, Clock, hal::stm32::Usart, Filters, mpu6050::FixedSettings<kSensor>>;
 
 constexpr std::uint32_t kI2cHz = 400'000;
 alignas(I2cBus) unsigned char g_i2c_storage[sizeof(I2cBus)];

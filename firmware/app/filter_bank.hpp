@@ -79,14 +79,9 @@ class FloatFilters {
     /// from constants here rather than kept in members, so the compiler folds validate() and
     /// coefficients() down to the beta-dependent parts.
     bool set_beta(float beta) {
-        if (choice_ == FilterChoice::Classic) {
-            fusion::filter::ClassicSettings s{};
-            s.beta = beta;
-            return classic_.configure(s) == fusion::filter::SettingsError::ok;
-        }
-        fusion::filter::RobustSettings s{};
-        s.beta = beta;
-        return robust_.configure(s) == fusion::filter::SettingsError::ok;
+        using fusion::filter::SettingsError;
+        return (choice_ == FilterChoice::Classic ? classic_.set_beta(beta)
+                                                 : robust_.set_beta(beta)) == SettingsError::ok;
     }
     void reset() {
         classic_.reset();
@@ -130,9 +125,10 @@ class FloatFilters {
     }
 
   private:
+    // Only the gain is tunable here (set_beta): the other settings are the defaults' constants.
     FilterChoice choice_ = kDefault;
-    fusion::filter::Classic<float> classic_{};
-    fusion::filter::Robust<float> robust_{};
+    fusion::filter::Classic<float, fusion::filter::Tunable::beta> classic_{};
+    fusion::filter::Robust<float, fusion::filter::Tunable::beta> robust_{};
 };
 
 /// Fixed-point cores: classic-fixed and robust-fixed (the default), Q7.24 (fusion/fixed/q.hpp).

@@ -8,7 +8,8 @@
 
 namespace fusion::filter {
 
-template <class T> class Classic : public FilterBase<T> {
+/// U: Tunable::all (configure() takes any settings) or Tunable::beta (settings.hpp).
+template <class T, Tunable U = Tunable::all> class Classic : public FilterBase<T> {
     using A = Arith<T>;
 
   public:
@@ -36,11 +37,13 @@ template <class T> class Classic : public FilterBase<T> {
     /// Validates and applies settings; on error the filter keeps its previous settings. Inline
     /// so that constant settings fold (settings.hpp, validate()).
     FUSION_INLINE SettingsError configure(const Settings& s) {
-        const SettingsError e = validate(s);
-        if (e == SettingsError::ok) {
-            c_ = coefficients(s);
-        }
-        return e;
+        static_assert(U == Tunable::all, "Tunable::beta: only set_beta() changes the settings");
+        return apply_settings<Classic>(s, c_);
+    }
+    /// The default settings with gain `beta` (validated like configure(); on error nothing
+    /// changes). The way to tune a Tunable::beta filter; any filter accepts it.
+    FUSION_INLINE SettingsError set_beta(float beta) {
+        return apply_settings<Classic>(with_beta<Settings>(beta), c_);
     }
     void reset() { this->reset_base(); }
     constexpr Flags flags() const { return Flags{!this->initialised_, false, false, false}; }
@@ -58,7 +61,7 @@ template <class T> class Classic : public FilterBase<T> {
         decltype(auto) g = this->bound_gyro(gyro_rad_s);
         decltype(auto) a = this->bound_accel(accel_g);
         const typename A::Norm2 a2 = A::sq3(a.x, a.y, a.z);
-        if (!(dt_s > T(0)) || c_.max_dt < dt_s || !A::below(a2, this->accel_limit2)) {
+        if (!(dt_s > T(0)) || coeff().max_dt < dt_s || !A::below(a2, this->accel_limit2)) {
             ++this->rejected_;
             return UpdateResult::rejected;
         }
@@ -67,7 +70,7 @@ template <class T> class Classic : public FilterBase<T> {
                 ++this->rejected_;
                 return UpdateResult::rejected;
             }
-            if (c_.init_from_accel) {
+            if (coeff().init_from_accel) {
                 this->q_ = this->from_accel(a.x, a.y, a.z);
             }
             this->initialised_ = true;
@@ -91,11 +94,20 @@ template <class T> class Classic : public FilterBase<T> {
     }
 
   private:
+    /// The coefficients for everything but the gain: the member (Tunable::all), or the defaults'
+    /// constants (Tunable::beta, where c_ differs from them only in beta and startup_slope).
+    FUSION_INLINE constexpr const Coefficients& coeff() const {
+        if constexpr (U == Tunable::all) {
+            return c_;
+        } else {
+            return default_coefficients;
+        }
+    }
     Coefficients c_;
 };
 
-template <class T>
-constexpr typename Classic<T>::Coefficients
-    Classic<T>::default_coefficients = Classic<T>::coefficients(ClassicSettings{});
+template <class T, Tunable U>
+constexpr typename Classic<T, U>::Coefficients
+    Classic<T, U>::default_coefficients = Classic<T, U>::coefficients(ClassicSettings{});
 
 } // namespace fusion::filter

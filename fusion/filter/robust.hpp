@@ -23,7 +23,8 @@
 
 namespace fusion::filter {
 
-template <class T> class Robust : public FilterBase<T> {
+/// U: Tunable::all (configure() takes any settings) or Tunable::beta (settings.hpp).
+template <class T, Tunable U = Tunable::all> class Robust : public FilterBase<T> {
     using A = Arith<T>;
 
   public:
@@ -107,11 +108,13 @@ template <class T> class Robust : public FilterBase<T> {
     /// Validates and applies settings; on error the filter keeps its previous settings. Inline
     /// so that constant settings fold (settings.hpp, validate()).
     FUSION_INLINE SettingsError configure(const Settings& s) {
-        const SettingsError e = validate(s);
-        if (e == SettingsError::ok) {
-            c_ = coefficients(s);
-        }
-        return e;
+        static_assert(U == Tunable::all, "Tunable::beta: only set_beta() changes the settings");
+        return apply_settings<Robust>(s, c_);
+    }
+    /// The default settings with gain `beta` (validated like configure(); on error nothing
+    /// changes). The way to tune a Tunable::beta filter; any filter accepts it.
+    FUSION_INLINE SettingsError set_beta(float beta) {
+        return apply_settings<Robust>(with_beta<Settings>(beta), c_);
     }
     void reset() {
         this->reset_base();
@@ -136,7 +139,7 @@ template <class T> class Robust : public FilterBase<T> {
     UpdateResult update(const Vec3<T>& gyro_rad_s, const Vec3<T>& accel_g, T dt_s) {
         decltype(auto) g = this->bound_gyro(gyro_rad_s);
         decltype(auto) a = this->bound_accel(accel_g);
-        if (!this->accept(A::sq3(g.x, g.y, g.z), A::sq3(a.x, a.y, a.z), dt_s, c_.max_dt)) {
+        if (!this->accept(A::sq3(g.x, g.y, g.z), A::sq3(a.x, a.y, a.z), dt_s, coeff().max_dt)) {
             ++this->rejected_;
             return UpdateResult::rejected;
         }
@@ -147,7 +150,7 @@ template <class T> class Robust : public FilterBase<T> {
         const T wx = g.x - bias_.x, wy = g.y - bias_.y, wz = g.z - bias_.z;
         const T gain = gain_now(g, dt_s);
         update_reference(wx, wy, wz, a, dt_s);
-        if (c_.rest_bias) {
+        if (coeff().rest_bias) {
             detect_rest(g, a, dt_s);
         }
 
@@ -160,7 +163,7 @@ template <class T> class Robust : public FilterBase<T> {
                                                       A::apply(ref_.y, r), A::apply(ref_.z, r));
             if (madgwick_correct<T, A>(p, s, A::mul(gain, dt_s))) {
                 result = UpdateResult::corrected;
-                if (c_.zeta > T(0)) {
+                if (coeff().zeta > T(0)) {
                     zeta_step(s, dt_s);
                 }
             }
@@ -170,8 +173,17 @@ template <class T> class Robust : public FilterBase<T> {
     }
 
   private:
+    /// The coefficients for everything but the gain: the member (Tunable::all), or the defaults'
+    /// constants (Tunable::beta, where c_ differs from them only in beta and startup_slope).
+    FUSION_INLINE constexpr const Coefficients& coeff() const {
+        if constexpr (U == Tunable::all) {
+            return c_;
+        } else {
+            return default_coefficients;
+        }
+    }
     FUSION_INLINE void start(const Vec3<T>& g, const Vec3<T>& a) {
-        if (c_.init_from_accel) {
+        if (coeff().init_from_accel) {
             this->q_ = this->from_accel(a.x, a.y, a.z);
         }
         ref_ = a;
@@ -182,19 +194,19 @@ template <class T> class Robust : public FilterBase<T> {
 
     /// Start-up ramp (and over-range recovery): gain - slope * elapsed, down to beta.
     FUSION_INLINE T gain_now(const Vec3<T>& g, T dt) {
-        if (c_.gyro_limit > T(0) &&
-            (c_.gyro_limit < g.x || g.x < -c_.gyro_limit || c_.gyro_limit < g.y ||
-             g.y < -c_.gyro_limit || c_.gyro_limit < g.z || g.z < -c_.gyro_limit)) {
-            recovery_left_ = c_.recovery_time;
+        if (coeff().gyro_limit > T(0) &&
+            (coeff().gyro_limit < g.x || g.x < -coeff().gyro_limit || coeff().gyro_limit < g.y ||
+             g.y < -coeff().gyro_limit || coeff().gyro_limit < g.z || g.z < -coeff().gyro_limit)) {
+            recovery_left_ = coeff().recovery_time;
         }
         flags_.recovering = recovery_left_ > T(0);
         if (flags_.recovering) {
             recovery_left_ -= dt;
-            return c_.startup_gain;
+            return coeff().startup_gain;
         }
-        flags_.initialising = elapsed_ < c_.startup_time;
+        flags_.initialising = elapsed_ < coeff().startup_time;
         if (flags_.initialising) {
-            const T gain = c_.startup_gain - c_.startup_slope * elapsed_;
+            const T gain = coeff().startup_gain - c_.startup_slope * elapsed_;
             elapsed_ += dt;
             return gain;
         }
@@ -203,7 +215,7 @@ template <class T> class Robust : public FilterBase<T> {
 
     /// Reference low-pass in the gyro-integrated frame (see the header comment, part 2).
     FUSION_INLINE void update_reference(T wx, T wy, T wz, const Vec3<T>& a, T dt) {
-        if (!(c_.inv_accel_tau > T(0)) || flags_.recovering) {
+        if (!(coeff().inv_accel_tau > T(0)) || flags_.recovering) {
             ref_ = a; // no filtered reference, or its gyro transport was over range
             return;
         }
@@ -215,39 +227,39 @@ template <class T> class Robust : public FilterBase<T> {
         const Vec3<T> c2 = th.cross(c1);
         ref_ = Vec3<T>{ref_.x - c1.x + A::half(c2.x), ref_.y - c1.y + A::half(c2.y),
                        ref_.z - c1.z + A::half(c2.z)};
-        if (c_.reject) {
+        if (coeff().reject) {
             const typename A::Norm2 n2 = A::sq3(a.x, a.y, a.z);
-            flags_.accel_rejected = n2 < c_.reject_lo2 || c_.reject_hi2 < n2;
+            flags_.accel_rejected = n2 < coeff().reject_lo2 || coeff().reject_hi2 < n2;
             if (flags_.accel_rejected) {
                 return;
             }
         }
-        const T k = dt * c_.inv_accel_tau;
+        const T k = dt * coeff().inv_accel_tau;
         ref_ = Vec3<T>{ref_.x + k * (a.x - ref_.x), ref_.y + k * (a.y - ref_.y),
                        ref_.z + k * (a.z - ref_.z)};
     }
 
     /// Rest detector and bias update at rest (settings: rest_*).
     FUSION_INLINE void detect_rest(const Vec3<T>& g, const Vec3<T>& a, T dt) {
-        const T k = dt * c_.inv_rest_lpf_tau;
+        const T k = dt * coeff().inv_rest_lpf_tau;
         gyro_mean_ += (g - gyro_mean_) * k;
         accel_mean_ += (a - accel_mean_) * k; // sensor frame: independent of the bias estimate
         const Vec3<T> dg = g - gyro_mean_, db = gyro_mean_ - bias_, da = a - accel_mean_;
-        const bool still = A::sq3(dg.x, dg.y, dg.z) < c_.rest_dev2 &&
-                           A::sq3(db.x, db.y, db.z) < c_.rest_max2 &&
-                           A::sq3(da.x, da.y, da.z) < c_.rest_acc2;
+        const bool still = A::sq3(dg.x, dg.y, dg.z) < coeff().rest_dev2 &&
+                           A::sq3(db.x, db.y, db.z) < coeff().rest_max2 &&
+                           A::sq3(da.x, da.y, da.z) < coeff().rest_acc2;
         if (!still) {
             rest_elapsed_ = T(0);
             flags_.at_rest = false;
             return;
         }
-        if (rest_elapsed_ < c_.rest_time) {
+        if (rest_elapsed_ < coeff().rest_time) {
             rest_elapsed_ += dt;
             return;
         }
         flags_.at_rest = true;
-        bias_ =
-            this->template bound3<29>(bias_ + (gyro_mean_ - bias_) * (dt * c_.inv_rest_bias_tau));
+        bias_ = this->template bound3<29>(bias_ +
+                                          (gyro_mean_ - bias_) * (dt * coeff().inv_rest_bias_tau));
     }
 
     /// Madgwick 2010 eq. 47-48: w_eps = 2 q* (x) s_hat (vector part), bias += zeta w_eps dt,
@@ -255,7 +267,7 @@ template <class T> class Robust : public FilterBase<T> {
     FUSION_INLINE void zeta_step(const Quaternion<T>& s, T dt) {
         const Quaternion<T>& q = this->q_;
         const typename A::InvNormScaled r =
-            A::inv_norm(A::sq4(s.w, s.x, s.y, s.z), A::constant(2.0) * c_.zeta * dt);
+            A::inv_norm(A::sq4(s.w, s.x, s.y, s.z), A::constant(2.0) * coeff().zeta * dt);
         bias_.x += A::apply(q.w * s.x - q.x * s.w - q.y * s.z + q.z * s.y, r);
         bias_.y += A::apply(q.w * s.y + q.x * s.z - q.y * s.w - q.z * s.x, r);
         bias_.z += A::apply(q.w * s.z - q.x * s.y + q.y * s.x - q.z * s.w, r);
@@ -271,8 +283,8 @@ template <class T> class Robust : public FilterBase<T> {
     Flags flags_{};
 };
 
-template <class T>
-constexpr typename Robust<T>::Coefficients
-    Robust<T>::default_coefficients = Robust<T>::coefficients(RobustSettings{});
+template <class T, Tunable U>
+constexpr typename Robust<T, U>::Coefficients
+    Robust<T, U>::default_coefficients = Robust<T, U>::coefficients(RobustSettings{});
 
 } // namespace fusion::filter

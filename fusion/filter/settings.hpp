@@ -79,6 +79,13 @@ struct RobustSettings {
     float recovery_time_s = 1.0f;
 };
 
+/// What a filter object can change at run time: every setting (configure(), the default), or only
+/// the gain (set_beta(); every other coefficient is the default's, a compile-time constant, so the
+/// parts the defaults switch off fold away and the update is shorter: the application's filter
+/// bank, 0.6 KB less flash on the Cortex-M4F image). Both give the same results for the same
+/// settings.
+enum class Tunable : std::uint8_t { all, beta };
+
 constexpr bool in_range(float v, float lo, float hi) {
     return v >= lo && v <= hi;
 }
@@ -128,6 +135,24 @@ FUSION_INLINE constexpr SettingsError validate(const RobustSettings& s) {
         return SettingsError::accel_reject_out_of_range;
     }
     return SettingsError::ok;
+}
+
+/// The default settings with gain `beta` (the filters' set_beta()).
+template <class Settings> constexpr Settings with_beta(float beta) {
+    Settings s{};
+    s.beta = beta;
+    return s;
+}
+
+/// Validates `s` and, when valid, stores Filter::coefficients(s) in `c`; otherwise `c` stays as
+/// it was (the filters' configure() and set_beta()).
+template <class Filter, class Settings, class Coefficients>
+FUSION_INLINE constexpr SettingsError apply_settings(const Settings& s, Coefficients& c) {
+    const SettingsError e = validate(s);
+    if (e == SettingsError::ok) {
+        c = Filter::coefficients(s);
+    }
+    return e;
 }
 
 } // namespace fusion::filter

@@ -22,25 +22,39 @@ void Default_Handler();
 
 namespace board {
 
-template <std::size_t IrqCount> struct VectorTable {
+/// The system part: initial SP and the 15 system exception vectors (SysTick is the last).
+struct SystemVectors {
     void* initial_sp;
     ExceptionHandler system[15];
+};
+
+inline constexpr SystemVectors kSystemVectors{
+    _estack,
+    {Reset_Handler, NMI_Handler, HardFault_Handler, MemManage_Handler, BusFault_Handler,
+     UsageFault_Handler, nullptr, nullptr, nullptr, nullptr, SVC_Handler, DebugMon_Handler, nullptr,
+     PendSV_Handler, SysTick_Handler}};
+
+/// The system vectors and `IrqCount` device vectors, every one to Default_Handler, which reports
+/// it as unexpected. The emulated boards carry the device's full table, so that an interrupt
+/// QEMU raises by mistake is reported.
+template <std::size_t IrqCount> struct VectorTable {
+    SystemVectors head;
     ExceptionHandler irq[IrqCount];
 };
 
-/// Every device interrupt goes to Default_Handler, which reports it as unexpected: the firmware
-/// is polled and enables no device interrupt.
 template <std::size_t IrqCount> constexpr VectorTable<IrqCount> make_vector_table() {
-    VectorTable<IrqCount> table{_estack,
-                                {Reset_Handler, NMI_Handler, HardFault_Handler, MemManage_Handler,
-                                 BusFault_Handler, UsageFault_Handler, nullptr, nullptr, nullptr,
-                                 nullptr, SVC_Handler, DebugMon_Handler, nullptr, PendSV_Handler,
-                                 SysTick_Handler},
-                                {}};
+    VectorTable<IrqCount> table{kSystemVectors, {}};
     for (std::size_t i = 0; i < IrqCount; ++i) {
         table.irq[i] = Default_Handler;
     }
     return table;
 }
+
+/// The real boards' table ends after SysTick: the firmware is polled and never enables a device
+/// interrupt (no NVIC_ISER bit is set; they reset to 0), and the core takes no interrupt that is
+/// disabled in the NVIC (ARM DDI 0403E B3.4.1), so a device vector is never fetched. That saves
+/// 4 bytes per device interrupt (344 B on the STM32F411, 172 B on the STM32F103). Code that
+/// enables a device interrupt must give the board a full table (make_vector_table) first.
+using SystemOnlyVectorTable = SystemVectors;
 
 } // namespace board

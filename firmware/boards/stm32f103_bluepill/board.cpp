@@ -21,9 +21,9 @@ hal::stm32::ClockTree g_tree{hal::stm32::ClockSource::Hsi, hal::stm32::ClockFaul
                              hal::stm32f1::kHsiHz, hal::stm32f1::kHsiHz, hal::stm32f1::kHsiHz};
 } // namespace detail
 
-// STM32F103 medium density: 43 device interrupt vectors (RM0008 Table 63, positions 0..42).
-__attribute__((section(".isr_vector"), used)) const VectorTable<43> g_vectors =
-    make_vector_table<43>();
+// The system vectors only: no device interrupt is enabled (vector_table.hpp).
+__attribute__((section(".isr_vector"), used)) const SystemOnlyVectorTable g_vectors =
+    kSystemVectors;
 
 void init() {
     using namespace detail;

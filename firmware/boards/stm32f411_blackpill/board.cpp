@@ -21,9 +21,9 @@ hal::stm32::ClockTree g_tree{hal::stm32::ClockSource::Hsi, hal::stm32::ClockFaul
                              hal::stm32f4::kHsiHz, hal::stm32f4::kHsiHz, hal::stm32f4::kHsiHz};
 } // namespace detail
 
-// STM32F411: 86 device interrupt vectors (RM0383 Table 37, positions 0..85).
-__attribute__((section(".isr_vector"), used)) const VectorTable<86> g_vectors =
-    make_vector_table<86>();
+// The system vectors only: no device interrupt is enabled (vector_table.hpp).
+__attribute__((section(".isr_vector"), used)) const SystemOnlyVectorTable g_vectors =
+    kSystemVectors;
 
 void init() {
     using namespace detail;
