@@ -32,11 +32,24 @@ enum class ErrorCode : std::uint8_t {
 /// of the driver, the bring-up steps) are a single load and store on the Cortex-M cores rather
 /// than four byte moves (about 0.3 KB less flash on the Cortex-M4F image).
 struct alignas(4) Error {
+    // Never NO_ERROR_CODE (below), which marks an ok Status.
     ErrorCode code;
     hal::I2cError bus = hal::I2cError::AddressNack; ///< valid for Bus / BusStuck
     std::uint8_t reg = 0;
     std::uint8_t value = 0;
 };
+
+/// The code no Error carries: Status<Error> is then one word (hal/result.hpp, StatusSentinel).
+inline constexpr auto NO_ERROR_CODE = static_cast<ErrorCode>(0xFF);
+
+} // namespace mpu6050
+
+template <> struct hal::StatusSentinel<mpu6050::Error> {
+    static constexpr mpu6050::Error value{mpu6050::NO_ERROR_CODE};
+    static constexpr bool is(const mpu6050::Error& e) { return e.code == mpu6050::NO_ERROR_CODE; }
+};
+
+namespace mpu6050 {
 
 template <class T> using Result = hal::Result<T, Error>;
 using Status = hal::Status<Error>;

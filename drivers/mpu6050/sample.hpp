@@ -74,7 +74,16 @@ struct AxisRemap {
             out[i] = negate[i] ? negate_saturating(v) : v;
         }
     }
+    [[nodiscard]] constexpr bool is_identity() const {
+        return source[0] == 0 && source[1] == 1 && source[2] == 2 && !negate[0] && !negate[1] &&
+               !negate[2];
+    }
+    /// The sample in board axes. The identity is tested first: with a compile-time remap
+    /// (mpu6050::FixedSettings) the whole call then folds away.
     [[nodiscard]] constexpr RawSample apply(const RawSample& s) const {
+        if (is_identity()) {
+            return s;
+        }
         RawSample out{{0, 0, 0}, s.temp, {0, 0, 0}};
         apply(s.accel, out.accel);
         apply(s.gyro, out.gyro);

@@ -74,7 +74,7 @@ class Application {
     Application(Bus& bus, Clock& clock, Uart& uart, const AppSettings& settings)
         : clock_{clock}, uart_{uart}, settings_{settings}, sensor_{make_sensor(bus, clock,
                                                                                settings.sensor)},
-          period_us_{sample_period_us(sensor_.config())} {
+          period_us_{nominal_period_us(settings.sensor)} {
         divider_ = choose_divider(settings.divider);
     }
 
@@ -232,6 +232,18 @@ class Application {
         }
     }
 
+    /// sample_period_us() of the driver's configuration; a constant with FixedSettings (its
+    /// DLPF search loop is not unrolled at -Os, so it is evaluated here at compile time).
+    static std::uint32_t nominal_period_us(const mpu6050::Config& config) {
+        if constexpr (SensorSettings::kFixed) {
+            (void)config;
+            constexpr std::uint32_t period = sample_period_us(SensorSettings::config);
+            return period;
+        } else {
+            return sample_period_us(config);
+        }
+    }
+
     SensorRanges ranges() const {
         return SensorRanges{sensor_.config().gyro_range, sensor_.config().accel_range};
     }
@@ -282,7 +294,7 @@ class Application {
         const protocol::Sample sample =
             filters_.output(sequence_++, static_cast<std::uint32_t>(t_us), pending_flags_);
         pending_flags_ = 0;
-        std::uint8_t bytes[protocol::kMaxOutputBytes] = {};
+        std::uint8_t bytes[protocol::kMaxOutputBytes]; // the encoder writes the n bytes sent
         protocol::EulerDeg euler{};
         const protocol::EulerDeg* euler_ptr = nullptr;
         if constexpr (Filters::kFloat) {
@@ -301,35 +313,28 @@ class Application {
         if (!settings_.announce) {
             return;
         }
-        char text[96] = {};
+        char text[96]; // the n characters copied are all that is read
         std::size_t n = 0;
         for (const char* p : {a, b}) {
             for (; *p != '\0' && n < sizeof text; ++p) {
                 text[n++] = *p;
             }
         }
-        std::uint8_t bytes[protocol::kMaxOutputBytes] = {};
+        std::uint8_t bytes[protocol::kMaxOutputBytes];
         uart_.write(bytes, protocol::encode_message(settings_.mode, text, n, bytes));
     }
 
     /// The divider in force, which the baud rate may have raised above the one asked for.
     void report_divider() {
-        char digits[protocol::kMaxDecDigits + 1] = {};
-        (void)protocol::format_u64(digits, divider_);
+        char digits[protocol::kMaxDecDigits + 1];
+        digits[protocol::format_u64(digits, divider_)] = '\0';
         message("ok: divider ", digits);
     }
 
     void report_sensor() {
-        const auto& d = sensor_.device();
-        char hex[4] = {};
-        (void)protocol::format_hex(hex, d.who_am_i, 2);
-        char text[48] = "sensor ready, WHO_AM_I ";
-        std::size_t n = 23;
-        for (char c : hex) {
-            text[n++] = c;
-        }
-        text[n] = '\0';
-        message(text, "");
+        char hex[5];
+        hex[protocol::format_hex(hex, sensor_.device().who_am_i, 2)] = '\0';
+        message("sensor ready, WHO_AM_I ", hex);
     }
 
     void report_error(const char* what, const mpu6050::Error& e) {
@@ -337,7 +342,7 @@ class Application {
     }
 
     void report_status() {
-        char text[96] = {};
+        char text[96]; // NUL-terminated after the last put
         std::size_t n = 0;
         const auto put = [&](const char* s) {
             for (; *s != '\0' && n + 1 < sizeof text; ++s) {
@@ -345,7 +350,7 @@ class Application {
             }
         };
         const auto num = [&](std::uint64_t v) {
-            char digits[protocol::kMaxDecDigits] = {};
+            char digits[protocol::kMaxDecDigits];
             const std::size_t k = protocol::format_u64(digits, v);
             for (std::size_t i = 0; i < k && n + 1 < sizeof text; ++i) {
                 text[n++] = digits[i];

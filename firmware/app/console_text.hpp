@@ -18,7 +18,7 @@ template <class Sink> void put(Sink& sink, const char* text) {
 }
 
 template <class Sink> void put_u64(Sink& sink, std::uint64_t value) {
-    char text[protocol::kMaxDecDigits] = {};
+    char text[protocol::kMaxDecDigits]; // format_u64 writes the n characters sent
     const std::size_t n = protocol::format_u64(text, value);
     sink.write(reinterpret_cast<const std::uint8_t*>(text), n);
 }

@@ -102,57 +102,41 @@ constexpr std::uint32_t pow10_u32(unsigned n) { // n <= 9
 /// nearest with ties to even on the exact binary value (what glibc's printf("%.*f") does).
 /// Needs mantissa < 2^32 and decimals <= kMaxDecimals. Returns 0 (nothing written) when
 /// |value| * 10^decimals >= 2^64. A value that rounds to zero is written without a sign.
-/// The integer and fraction parts are split with shifts, so no 64-bit division is needed: the
-/// fraction bits f (< 2^32) times 10^decimals (< 2^30) stay below 2^62 and are rounded by shift.
+/// One integer carries the whole result: q = mantissa * 10^decimals * 2^exp2 rounded, where the
+/// product before the shift stays below 2^62 (mantissa < 2^32, 10^decimals < 2^30), so the
+/// rounding is one shift and one compare, and the point is placed in q's digits.
 constexpr std::size_t format_binary_fixed(char* out, bool negative, std::uint64_t mantissa,
                                           int exp2, unsigned decimals) {
-    const std::uint32_t scale = pow10_u32(decimals);
-    std::uint64_t int_part = 0;
-    std::uint32_t fraction = 0;
-    if (exp2 >= 0) { // an integer: no fraction digits to round
+    const std::uint64_t scaled = mantissa * pow10_u32(decimals);
+    std::uint64_t q = 0; // for exp2 <= -63, scaled < 2^62 is below half a unit: rounds to 0
+    if (exp2 >= 0) {
         const auto shift = static_cast<unsigned>(exp2);
-        if (shift >= 64U || mantissa * scale > (~std::uint64_t{0} >> shift)) {
+        if (shift >= 64U || scaled > (~std::uint64_t{0} >> shift)) {
             return 0;
         }
-        int_part = mantissa << shift;
-    } else {
+        q = scaled << shift;
+    } else if (exp2 > -63) {
         const auto shift = static_cast<unsigned>(-exp2);
-        std::uint64_t fraction_bits = mantissa;
-        if (shift < 64U) {
-            int_part = mantissa >> shift;
-            fraction_bits = mantissa & ((std::uint64_t{1} << shift) - 1U);
+        q = scaled >> shift;
+        const std::uint64_t rem = scaled & ((std::uint64_t{1} << shift) - 1U);
+        const std::uint64_t half = std::uint64_t{1} << (shift - 1U);
+        if (rem > half || (rem == half && (q & 1U) != 0U)) {
+            ++q;
         }
-        const std::uint64_t scaled = fraction_bits * scale; // < 2^62
-        std::uint64_t q = 0;
-        if (shift < 63U) { // for shift >= 63, scaled < 2^62 is below half a unit: rounds to 0
-            q = scaled >> shift;
-            const std::uint64_t rem = scaled & ((std::uint64_t{1} << shift) - 1U);
-            const std::uint64_t half = std::uint64_t{1} << (shift - 1U);
-            // Parity of the whole scaled value: int_part * 10^decimals is even unless decimals = 0.
-            const std::uint64_t last = decimals == 0U ? int_part : q;
-            if (rem > half || (rem == half && (last & 1U) != 0U)) {
-                ++q;
-            }
-        }
-        if (q == scale) { // rounded up into the next integer (e.g. 0.9999 -> "1.00")
-            ++int_part;
-            q = 0;
-        }
-        fraction = static_cast<std::uint32_t>(q);
     }
+    char digits[kMaxDecDigits] = {};
+    const std::size_t k = format_u64(digits, q);
     std::size_t n = 0;
-    if (negative && (int_part != 0U || fraction != 0U)) {
+    if (negative && q != 0U) {
         out[n++] = '-';
     }
-    n += format_u64(out + n, int_part);
-    if (decimals > 0U) {
-        out[n++] = '.';
-        for (unsigned i = decimals; i > 0U; --i) {
-            const std::uint32_t q = div10(fraction);
-            out[n + i - 1U] = static_cast<char>('0' + static_cast<int>(fraction - q * 10U));
-            fraction = q;
+    // At least one digit before the point, and `decimals` after it (zeros in front of q's).
+    const std::size_t total = k > decimals ? k : decimals + 1U;
+    for (std::size_t i = 0; i < total; ++i) {
+        if (i == total - decimals) {
+            out[n++] = '.';
         }
-        n += decimals;
+        out[n++] = i + k < total ? '0' : digits[i + k - total];
     }
     return n;
 }
