@@ -66,7 +66,8 @@ struct EulerAxes {
 namespace detail {
 // Namespace-scope tables: a table local to the constexpr function would be copied to the stack
 // (memcpy) on every call at -Os.
-inline constexpr EulerAxes euler_axes_table[euler_sequence_count] = {
+// Bytes, not EulerAxes (three ints): 36 bytes of flash rather than 144.
+inline constexpr unsigned char euler_axes_table[euler_sequence_count][3] = {
     {0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0},
     {0, 1, 0}, {0, 2, 0}, {1, 0, 1}, {1, 2, 1}, {2, 0, 2}, {2, 1, 2}};
 inline constexpr const char* euler_names_table[euler_sequence_count] = {
@@ -74,7 +75,8 @@ inline constexpr const char* euler_names_table[euler_sequence_count] = {
 } // namespace detail
 
 constexpr EulerAxes euler_axes(EulerSequence seq) {
-    return detail::euler_axes_table[static_cast<int>(seq)];
+    const unsigned char(&a)[3] = detail::euler_axes_table[static_cast<int>(seq)];
+    return {a[0], a[1], a[2]};
 }
 
 /// Upper-case name of a sequence ("XYZ"), as SciPy spells intrinsic sequences.

@@ -6,6 +6,7 @@
 // missed samples are detected from the sample times and counted; commands arrive on UART RX.
 #include <cstddef>
 #include <cstdint>
+#include <type_traits>
 
 #include "drivers/mpu6050/calibration.hpp"
 #include "drivers/mpu6050/mpu6050.hpp"
@@ -19,9 +20,7 @@
 namespace app {
 
 struct AppSettings {
-    /// The driver configuration, when the driver keeps it at run time (the application's
-    /// SensorSettings = mpu6050::RuntimeSettings). With mpu6050::FixedSettings the sensor
-    /// configuration is the type's and this member is not read.
+    /// The driver configuration (RuntimeConfig; with FixedConfig its own template argument).
     mpu6050::Config sensor{};
     protocol::OutputMode mode = protocol::OutputMode::Binary;
     std::uint32_t divider = 1;   ///< send every N-th sample
@@ -61,21 +60,46 @@ constexpr std::uint32_t missed_between(std::uint32_t dt_us, std::uint32_t period
     return whole - 1U + (rest >= period_us - period_us / 2U ? 1U : 0U);
 }
 
-/// `SensorSettings`: where the driver keeps its configuration
-/// (drivers/mpu6050/driver_settings.hpp): at run time from AppSettings::sensor (the default), or
-/// compile-time constants (the boards).
-template <class Bus, class Clock, class Uart, class Filters,
-          class SensorSettings = mpu6050::RuntimeSettings>
+/// Where an Application keeps its settings (its last template parameter):
+///  - RuntimeConfig: the AppSettings given to the constructor, kept in the object (host replay,
+///    the QEMU replay image and the tests, whose settings come from a trace or a test);
+///  - FixedConfig<kSensor, kSettings>: compile-time constants (the boards). The driver gets
+///    mpu6050::FixedSettings<kSensor>, and every test of a setting folds: 1.1 KB less flash on
+///    the Cortex-M4F image (docs/performance.md). kSettings.sensor is not read (C++17 takes no
+///    subobject as a template argument, so the sensor configuration is an object of its own).
+/// Either way the output mode, which the `mode` command changes, is a member of the application.
+/// Both offer `settings` (read as config.settings) and the driver's settings type `Sensor`.
+struct RuntimeConfig {
+    static constexpr bool kFixed = false;
+    using Sensor = mpu6050::RuntimeSettings;
+    AppSettings settings;
+};
+
+template <const mpu6050::Config& S, const AppSettings& A> struct FixedConfig {
+    static constexpr bool kFixed = true;
+    using Sensor = mpu6050::FixedSettings<S>;
+    static constexpr const AppSettings& settings = A;
+};
+
+template <class Bus, class Clock, class Uart, class Filters, class Config = RuntimeConfig>
 class Application {
     static_assert(hal::is_byte_sink_v<Uart>, "Uart must be a byte sink (hal/uart.hpp)");
-    using Sensor = mpu6050::Mpu6050<Bus, Clock, SensorSettings>;
+    using Sensor = mpu6050::Mpu6050<Bus, Clock, typename Config::Sensor>;
 
   public:
+    /// With RuntimeConfig: the settings given here.
+    template <class C = Config, std::enable_if_t<!C::kFixed, int> = 0>
     Application(Bus& bus, Clock& clock, Uart& uart, const AppSettings& settings)
-        : clock_{clock}, uart_{uart}, settings_{settings}, sensor_{make_sensor(bus, clock,
-                                                                               settings.sensor)},
-          period_us_{nominal_period_us(settings.sensor)} {
+        : clock_{clock}, uart_{uart}, config_{settings}, sensor_{bus, clock, settings.sensor},
+          mode_{settings.mode}, period_us_{sample_period_us(settings.sensor)} {
         divider_ = choose_divider(settings.divider);
+    }
+    /// With FixedConfig: the type's settings.
+    template <class C = Config, std::enable_if_t<C::kFixed, int> = 0>
+    Application(Bus& bus, Clock& clock, Uart& uart)
+        : clock_{clock}, uart_{uart}, sensor_{bus, clock}, mode_{C::settings.mode},
+          period_us_{kFixedPeriodUs<C>} {
+        divider_ = choose_divider(C::settings.divider);
     }
 
     /// Longest wait between two bring-up attempts (the doubling stops there).
@@ -86,12 +110,12 @@ class Application {
     mpu6050::Status bring_up() {
         mpu6050::Status status = mpu6050::fail(mpu6050::ErrorCode::NotReady);
         std::uint32_t backoff_ms = 100;
-        for (std::uint8_t attempt = 0; attempt < settings_.bring_up_attempts; ++attempt) {
+        for (std::uint8_t attempt = 0; attempt < settings().bring_up_attempts; ++attempt) {
             status = sensor_.init();
             if (status.ok()) {
                 report_sensor();
                 have_last_ = false;
-                if (settings_.calibrate_at_start) {
+                if (settings().calibrate_at_start) {
                     calibrate(0); // refuses, with the reason, when the sensor moves
                 }
                 return status;
@@ -171,7 +195,7 @@ class Application {
             break;
         case CommandKind::Calibrate: calibrate(c.count); break;
         case CommandKind::SetMode:
-            settings_.mode = c.mode;
+            mode_ = c.mode;
             divider_ = choose_divider(requested_divider_);
             message("ok: mode ", c.mode == protocol::OutputMode::Binary ? "binary" : "text");
             break;
@@ -198,7 +222,8 @@ class Application {
                 message("ok: beta set", "");
             } else {
                 ++counters_.command_errors;
-                message("error: ", "beta rejected (out of range, or fixed-point build)");
+                message("error: ", Filters::kFloat ? "beta out of range (0 to 10)"
+                                                   : "beta is fixed in fixed-point builds");
             }
             break;
         case CommandKind::SetEuler:
@@ -223,26 +248,12 @@ class Application {
     [[nodiscard]] std::uint32_t period_us() const { return period_us_; }
 
   private:
-    static Sensor make_sensor(Bus& bus, Clock& clock, const mpu6050::Config& config) {
-        if constexpr (SensorSettings::kFixed) {
-            (void)config;
-            return Sensor{bus, clock};
-        } else {
-            return Sensor{bus, clock, config};
-        }
-    }
+    /// sample_period_us() of a fixed sensor configuration, evaluated at compile time (its DLPF
+    /// search loop is not unrolled at -Os).
+    template <class C>
+    static constexpr std::uint32_t kFixedPeriodUs = sample_period_us(C::Sensor::config);
 
-    /// sample_period_us() of the driver's configuration; a constant with FixedSettings (its
-    /// DLPF search loop is not unrolled at -Os, so it is evaluated here at compile time).
-    static std::uint32_t nominal_period_us(const mpu6050::Config& config) {
-        if constexpr (SensorSettings::kFixed) {
-            (void)config;
-            constexpr std::uint32_t period = sample_period_us(SensorSettings::config);
-            return period;
-        } else {
-            return sample_period_us(config);
-        }
-    }
+    [[nodiscard]] const AppSettings& settings() const { return config_.settings; }
 
     SensorRanges ranges() const {
         return SensorRanges{sensor_.config().gyro_range, sensor_.config().accel_range};
@@ -251,8 +262,8 @@ class Application {
     std::uint32_t choose_divider(std::uint32_t requested) {
         requested_divider_ = requested == 0U ? 1U : requested;
         return protocol::choose_divider(
-            requested_divider_, period_us_, settings_.baud,
-            protocol::bytes_per_sample(settings_.mode, settings_.text, euler_enabled_));
+            requested_divider_, period_us_, settings().baud,
+            protocol::bytes_per_sample(mode_, settings().text, euler_enabled_));
     }
 
     bool set_beta(const Decimal& beta) {
@@ -294,23 +305,31 @@ class Application {
         const protocol::Sample sample =
             filters_.output(sequence_++, static_cast<std::uint32_t>(t_us), pending_flags_);
         pending_flags_ = 0;
-        std::uint8_t bytes[protocol::kMaxOutputBytes]; // the encoder writes the n bytes sent
-        protocol::EulerDeg euler{};
-        const protocol::EulerDeg* euler_ptr = nullptr;
-        if constexpr (Filters::kFloat) {
-            if (euler_enabled_ && settings_.mode == protocol::OutputMode::Text) {
-                euler = filters_.euler_deg(euler_sequence_, euler_convention_);
-                euler_ptr = &euler;
+        // Each mode's encoder writes straight into a buffer of its own size (no copy).
+        if (mode_ == protocol::OutputMode::Binary) {
+            std::uint8_t frame[protocol::kSampleFrameSize];
+            uart_.write(frame, protocol::encode_sample_frame(sample, frame));
+        } else {
+            protocol::EulerDeg euler{};
+            const protocol::EulerDeg* euler_ptr = nullptr;
+            if constexpr (Filters::kFloat) {
+                if (euler_enabled_) {
+                    euler = filters_.euler_deg(euler_sequence_, euler_convention_);
+                    euler_ptr = &euler;
+                }
             }
+            char line[protocol::kMaxTextLine];
+            write_text(line, protocol::encode_text_line(sample, settings().text, euler_ptr, line));
         }
-        const std::size_t n =
-            protocol::encode_output(settings_.mode, sample, settings_.text, euler_ptr, bytes);
-        uart_.write(bytes, n);
         ++counters_.outputs;
     }
 
+    void write_text(const char* text, std::size_t n) {
+        uart_.write(reinterpret_cast<const std::uint8_t*>(text), n);
+    }
+
     void message(const char* a, const char* b) {
-        if (!settings_.announce) {
+        if (!settings().announce) {
             return;
         }
         char text[96]; // the n characters copied are all that is read
@@ -320,8 +339,13 @@ class Application {
                 text[n++] = *p;
             }
         }
-        std::uint8_t bytes[protocol::kMaxOutputBytes];
-        uart_.write(bytes, protocol::encode_message(settings_.mode, text, n, bytes));
+        if (mode_ == protocol::OutputMode::Binary) {
+            std::uint8_t frame[protocol::kMaxMessageFrameSize];
+            uart_.write(frame, protocol::encode_message_frame(text, n, frame));
+        } else {
+            char line[protocol::kMaxTextLine];
+            write_text(line, protocol::encode_text_message(text, n, line));
+        }
     }
 
     /// The divider in force, which the baud rate may have raised above the one asked for.
@@ -372,8 +396,9 @@ class Application {
 
     Clock& clock_;
     Uart& uart_;
-    AppSettings settings_;
+    Config config_{};
     Sensor sensor_;
+    protocol::OutputMode mode_;
     Filters filters_{};
     CommandParser parser_{};
     AppCounters counters_{};

@@ -30,11 +30,20 @@ using Filters = app::FixedFilters;
 
 namespace {
 using Clock = hal::cortex_m::SysTickClock;
-/// The sensor configuration of a board is fixed at build time (the driver's defaults: 200 Hz,
-/// +-500 dps, +-4 g, DLPF 98 Hz, no FIFO), so the compiler drops what it does not use.
+/// A board's settings are fixed at build time (app::FixedConfig), so the compiler drops what
+/// they do not use. The sensor: the driver's defaults (200 Hz, +-500 dps, +-4 g, DLPF 98 Hz, no
+/// FIFO). The output: text, so that a serial terminal shows it at once (`mode binary` switches
+/// to framed packets), at the console's baud rate.
 constexpr mpu6050::Config kSensor{};
-using App =
-    app::Application<I2cBus, Clock, hal::stm32::Usart, Filters, mpu6050::FixedSettings<kSensor>>;
+constexpr app::AppSettings board_settings() {
+    app::AppSettings s{};
+    s.mode = protocol::OutputMode::Text;
+    s.baud = board::kConsoleBaud;
+    return s;
+}
+constexpr app::AppSettings kSettings = board_settings();
+using App = app::Application<I2cBus, Clock, hal::stm32::Usart, Filters,
+                             app::FixedConfig<kSensor, kSettings>>;
 
 constexpr std::uint32_t kI2cHz = 400'000;
 alignas(I2cBus) unsigned char g_i2c_storage[sizeof(I2cBus)];
@@ -64,12 +73,9 @@ int app_main() {
     auto& clock = board::clock();
     I2cBus* i2c = new (g_i2c_storage) I2cBus{clock, board::clock_tree().apb1_hz, kI2cHz};
     if (!i2c->init().ok()) {
-        app::put(board::console(), "# i2c: bus stuck after recovery (check SDA/SCL pull-ups)\r\n");
+        app::put(board::console(), "# i2c bus stuck: check the SDA/SCL pull-ups\r\n");
     }
-    app::AppSettings settings;
-    settings.mode = protocol::OutputMode::Text;
-    settings.baud = board::kConsoleBaud;
-    App* application = new (g_app_storage) App{*i2c, clock, board::console(), settings};
+    App* application = new (g_app_storage) App{*i2c, clock, board::console()};
 
     // Bring-up, retried for ever with the back-off inside (a sensor plugged in later is found).
     while (!application->bring_up().ok()) {

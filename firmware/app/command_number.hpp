@@ -125,21 +125,22 @@ constexpr UintParse parse_uint(const char* text, std::size_t n, std::uint32_t mi
     if (n == 0U) {
         return r;
     }
-    std::uint64_t v = 0;
+    std::uint32_t v = 0;
+    bool over = false; // above 2^32 - 1: out of any range
     for (std::size_t i = 0; i < n; ++i) {
         if (text[i] < '0' || text[i] > '9') {
             return r;
         }
-        if (v <= 0xFFFFFFFFULL) {
-            v = v * 10U + static_cast<std::uint64_t>(text[i] - '0');
-        }
+        const auto digit = static_cast<std::uint32_t>(text[i] - '0');
+        over = over || v > (0xFFFFFFFFU - digit) / 10U;
+        v = v * 10U + digit;
     }
-    if (v < min || v > max) {
+    if (over || v < min || v > max) {
         r.error = NumberError::OutOfRange;
         return r;
     }
     r.ok = true;
-    r.value = static_cast<std::uint32_t>(v);
+    r.value = v;
     return r;
 }
 

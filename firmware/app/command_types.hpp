@@ -63,10 +63,8 @@ constexpr const char* to_string(CommandError e) {
     case CommandError::InvalidNumber: return "invalid number";
     case CommandError::NumberOutOfRange: return "number out of range";
     case CommandError::UnknownMode: return "unknown mode (text|binary)";
-    case CommandError::UnknownFilter:
-        return "unknown filter (classic|robust|classic-fixed|robust-fixed)";
-    case CommandError::InvalidEulerSequence:
-        return "invalid euler sequence (off|ZYX|XYZ|ZXZ|... or lower case)";
+    case CommandError::UnknownFilter: return "unknown filter (see help)";
+    case CommandError::InvalidEulerSequence: return "invalid euler sequence (see help)";
     case CommandError::LineTooLong: return "line too long";
     case CommandError::NonPrintable: return "non-printable byte in line";
     }

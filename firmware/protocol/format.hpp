@@ -38,23 +38,24 @@ constexpr std::uint32_t div10(std::uint32_t n) {
 
 /// Writes `value` in decimal. `out` must hold kMaxDecDigits characters.
 constexpr std::size_t format_u64(char* out, std::uint64_t value) {
-    char reversed[kMaxDecDigits] = {};
-    std::size_t n = 0;
+    std::size_t n = 0; // the digits go in lowest first, then are reversed in place
     // The digits above 32 bits by the bit-serial division of divide.hpp (no 64-bit library
     // division; rare: counters and times are 32-bit), then the fast div10 for the rest.
     while (value > 0xFFFFFFFFU) {
         const DivMod64 d = divmod_u64_u32(value, 10U);
-        reversed[n++] = static_cast<char>('0' + static_cast<int>(d.remainder));
+        out[n++] = static_cast<char>('0' + static_cast<int>(d.remainder));
         value = d.quotient;
     }
     auto low = static_cast<std::uint32_t>(value);
     do {
         const std::uint32_t q = div10(low);
-        reversed[n++] = static_cast<char>('0' + static_cast<int>(low - q * 10U));
+        out[n++] = static_cast<char>('0' + static_cast<int>(low - q * 10U));
         low = q;
     } while (low != 0U);
-    for (std::size_t i = 0; i < n; ++i) {
-        out[i] = reversed[n - 1 - i];
+    for (std::size_t i = 0, j = n - 1U; i < j; ++i, --j) {
+        const char c = out[i];
+        out[i] = out[j];
+        out[j] = c;
     }
     return n;
 }
@@ -70,8 +71,8 @@ constexpr std::size_t format_i64(char* out, std::int64_t value) {
     return 1 + format_u64(out + 1, magnitude);
 }
 
-/// Writes `value` as "0x" and exactly `digits` upper-case hex digits (1..16).
-constexpr std::size_t format_hex(char* out, std::uint64_t value, std::size_t digits) {
+/// Writes `value` as "0x" and exactly `digits` upper-case hex digits (1..8).
+constexpr std::size_t format_hex(char* out, std::uint32_t value, std::size_t digits) {
     constexpr char kHex[] = "0123456789ABCDEF";
     out[0] = '0';
     out[1] = 'x';
@@ -124,21 +125,29 @@ constexpr std::size_t format_binary_fixed(char* out, bool negative, std::uint64_
             ++q;
         }
     }
-    char digits[kMaxDecDigits] = {};
-    const std::size_t k = format_u64(digits, q);
     std::size_t n = 0;
     if (negative && q != 0U) {
         out[n++] = '-';
     }
-    // At least one digit before the point, and `decimals` after it (zeros in front of q's).
-    const std::size_t total = k > decimals ? k : decimals + 1U;
-    for (std::size_t i = 0; i < total; ++i) {
-        if (i == total - decimals) {
-            out[n++] = '.';
-        }
-        out[n++] = i + k < total ? '0' : digits[i + k - total];
+    char* const p = out + n;
+    const std::size_t k = format_u64(p, q);
+    if (decimals == 0U) {
+        return n + k;
     }
-    return n;
+    // In place: q's k digits move right to make room for leading zeros (at least one digit
+    // before the point) and for the point `decimals` from the right. Backwards, since every
+    // digit moves right.
+    const std::size_t total = k > decimals ? k : decimals + 1U; // digits, zeros included
+    const std::size_t point = total - decimals;                 // index of the point
+    for (std::size_t j = k; j-- > 0U;) {
+        const std::size_t at = total - k + j;
+        p[at >= point ? at + 1U : at] = p[j];
+    }
+    for (std::size_t at = 0; at < total - k; ++at) {
+        p[at >= point ? at + 1U : at] = '0';
+    }
+    p[point] = '.';
+    return n + total + 1U;
 }
 
 constexpr std::size_t copy_text(char* out, const char* text) {

@@ -103,6 +103,9 @@ TEST(CommandParser, ParsesTheDividerWithinOneTo65535) {
     EXPECT_EQ(error("div 0\n"), CommandError::NumberOutOfRange);
     EXPECT_EQ(error("div 65536\n"), CommandError::NumberOutOfRange);
     EXPECT_EQ(error("div 99999999999999999999\n"), CommandError::NumberOutOfRange);
+    // 2^32 + 1 and 2^32 + 7 would wrap to 1 and 7 in 32 bits: still out of range.
+    EXPECT_EQ(error("div 4294967297\n"), CommandError::NumberOutOfRange);
+    EXPECT_EQ(error("cal 4294967303\n"), CommandError::NumberOutOfRange);
     EXPECT_EQ(error("div -1\n"), CommandError::InvalidNumber);
     EXPECT_EQ(error("div 2.5\n"), CommandError::InvalidNumber);
 }
