@@ -98,11 +98,17 @@ constexpr bool is_plain(CommandKind k) {
 }
 } // namespace detail
 
-/// Parses one complete line (no terminator; printable ASCII, spaces between words).
-/// Error precedence: more than three words, no word, an argument to a plain command, more than
-/// two words, an unknown word, a missing argument, then the argument's own error.
-constexpr hal::Result<Command, CommandError> parse_command_line(const char* line, std::size_t n) {
-    detail::Token tokens[3] = {};
+namespace detail {
+constexpr bool fail(CommandError& out, CommandError e) {
+    out = e;
+    return false;
+}
+
+/// parse_command_line's work on plain values: fills `c` and returns true, or sets `error` and
+/// returns false. The caller builds the one Result (returned through memory) once, not once per
+/// outcome.
+constexpr bool parse_into(const char* line, std::size_t n, Command& c, CommandError& error) {
+    Token tokens[3] = {};
     std::size_t count = 0;
     std::size_t i = 0;
     while (i < n) {
@@ -115,48 +121,40 @@ constexpr hal::Result<Command, CommandError> parse_command_line(const char* line
             ++i;
         }
         if (count == 3U) {
-            return hal::Err{CommandError::TooManyArguments};
+            return fail(error, CommandError::TooManyArguments);
         }
         tokens[count++] = {line + start, i - start};
     }
     if (count == 0U) {
-        return hal::Err{CommandError::UnknownCommand};
+        return fail(error, CommandError::UnknownCommand);
     }
-    Command c{CommandKind::Help,
-              protocol::OutputMode::Text,
-              FilterChoice::Classic,
-              {0, 0},
-              0,
-              false,
-              fusion::EulerSequence::ZYX,
-              fusion::EulerConvention::intrinsic};
     bool known = false;
-    for (const detail::CommandWord& w : detail::kCommandWords) {
-        if (detail::token_is(tokens[0], w.name)) {
+    for (const CommandWord& w : kCommandWords) {
+        if (token_is(tokens[0], w.name)) {
             c.kind = w.kind;
             known = true;
             break;
         }
     }
-    const detail::Token& arg = tokens[1];
+    const Token& arg = tokens[1];
     const bool has_arg = count >= 2U;
-    if (known && detail::is_plain(c.kind)) {
+    if (known && is_plain(c.kind)) {
         if (has_arg) {
-            return hal::Err{CommandError::TooManyArguments};
+            return fail(error, CommandError::TooManyArguments);
         }
-        return c;
+        return true;
     }
     if (count > 2U) {
-        return hal::Err{CommandError::TooManyArguments};
+        return fail(error, CommandError::TooManyArguments);
     }
     if (!known) {
-        return hal::Err{CommandError::UnknownCommand};
+        return fail(error, CommandError::UnknownCommand);
     }
     if (!has_arg) {
         if (c.kind == CommandKind::Calibrate) {
-            return c; // count 0: the default length
+            return true; // count 0: the default length
         }
-        return hal::Err{CommandError::MissingArgument};
+        return fail(error, CommandError::MissingArgument);
     }
     switch (c.kind) {
     case CommandKind::Calibrate:
@@ -166,47 +164,68 @@ constexpr hal::Result<Command, CommandError> parse_command_line(const char* line
         const UintParse u =
             parse_uint(arg.text, arg.n, cal ? 2U : 1U, cal ? kMaxCalibrationSamples : 65535U);
         if (!u.ok) {
-            return hal::Err{detail::number_error(u.error)};
+            return fail(error, number_error(u.error));
         }
         c.count = u.value;
-        return c;
+        return true;
     }
     case CommandKind::SetMode:
-        if (detail::token_is(arg, "text")) {
+        if (token_is(arg, "text")) {
             c.mode = protocol::OutputMode::Text;
-        } else if (detail::token_is(arg, "binary")) {
+        } else if (token_is(arg, "binary")) {
             c.mode = protocol::OutputMode::Binary;
         } else {
-            return hal::Err{CommandError::UnknownMode};
+            return fail(error, CommandError::UnknownMode);
         }
-        return c;
+        return true;
     case CommandKind::SetFilter:
         for (int f = 0; f < 4; ++f) {
             c.filter = static_cast<FilterChoice>(f);
-            if (detail::token_is(arg, to_string(c.filter))) {
-                return c;
+            if (token_is(arg, to_string(c.filter))) {
+                return true;
             }
         }
-        return hal::Err{CommandError::UnknownFilter};
+        return fail(error, CommandError::UnknownFilter);
     case CommandKind::SetEuler:
-        if (detail::token_is(arg, "off")) {
-            return c;
+        if (token_is(arg, "off")) {
+            return true;
         }
-        if (!detail::parse_euler(arg, c)) {
-            return hal::Err{CommandError::InvalidEulerSequence};
+        if (!parse_euler(arg, c)) {
+            return fail(error, CommandError::InvalidEulerSequence);
         }
         c.euler_enabled = true;
-        return c;
+        return true;
     default: break; // rate / beta: decimal numbers
     }
     const DecimalParse d = parse_decimal(arg.text, arg.n);
     if (!d.ok) {
-        return hal::Err{detail::number_error(d.error)};
+        return fail(error, number_error(d.error));
     }
     c.number = d.value;
     // A rate below 0.5 mHz rounds to 0: no usable rate. A gain must not be negative.
     if (c.kind == CommandKind::SetRateHz ? d.value.to_milli() <= 0 : d.value.mantissa < 0) {
-        return hal::Err{CommandError::NumberOutOfRange};
+        return fail(error, CommandError::NumberOutOfRange);
+    }
+    return true;
+}
+
+} // namespace detail
+
+/// Parses one complete line (no terminator; printable ASCII, spaces between words).
+/// Error precedence: more than three words, no word, an argument to a plain command, more than
+/// two words, an unknown word, a missing argument, then the argument's own error.
+constexpr hal::Result<Command, CommandError> parse_command_line(const char* line, std::size_t n) {
+    Command c{CommandKind::Help,
+              protocol::OutputMode::Text,
+              FilterChoice::Classic,
+              {0, 0},
+              0,
+              false,
+              fusion::EulerSequence::ZYX,
+              fusion::EulerConvention::intrinsic};
+    CommandError error = CommandError::UnknownCommand;
+    if (!detail::parse_into(line, n, c, error)) {
+        return hal::Err{error};
     }
     return c;
 }
@@ -226,27 +245,7 @@ class CommandParser {
         if (byte == '\r' || byte == '\n') {
             return end_line();
         }
-        if (overflow_) {
-            return none();
-        }
-        if (byte == 0x08U || byte == 0x7FU) { // backspace / DEL: erase the last character
-            if (len_ > 0U) {
-                --len_;
-            }
-            return none();
-        }
-        char c = static_cast<char>(byte);
-        if (byte == '\t') {
-            c = ' ';
-        } else if (byte < 0x20U || byte > 0x7EU) {
-            bad_byte_ = true;
-            return none();
-        }
-        if (len_ == kCommandLineCapacity) {
-            overflow_ = true;
-            return none();
-        }
-        line_[len_++] = c;
+        add(byte);
         return none();
     }
 
@@ -262,29 +261,56 @@ class CommandParser {
         return ParseEvent{ParseEvent::Kind::None, {}, CommandError::UnknownCommand};
     }
 
+    /// A byte of the line (not its end).
+    constexpr void add(std::uint8_t byte) {
+        if (overflow_) {
+            return;
+        }
+        if (byte == 0x08U || byte == 0x7FU) { // backspace / DEL: erase the last character
+            if (len_ > 0U) {
+                --len_;
+            }
+            return;
+        }
+        char c = static_cast<char>(byte);
+        if (byte == '\t') {
+            c = ' ';
+        } else if (byte < 0x20U || byte > 0x7EU) {
+            bad_byte_ = true;
+            return;
+        }
+        if (len_ == kCommandLineCapacity) {
+            overflow_ = true;
+            return;
+        }
+        line_[len_++] = c;
+    }
+
+    /// The event of a finished line. One ParseEvent is built and returned (it is returned
+    /// through memory: one construction rather than one per outcome).
     constexpr ParseEvent end_line() {
+        ParseEvent e = none();
         const bool overflow = overflow_;
         const bool bad = bad_byte_;
-        std::size_t n = len_;
+        const std::size_t n = len_;
         clear();
-        if (overflow) {
-            return ParseEvent{ParseEvent::Kind::Error, {}, CommandError::LineTooLong};
-        }
-        if (bad) {
-            return ParseEvent{ParseEvent::Kind::Error, {}, CommandError::NonPrintable};
-        }
         std::size_t first = 0;
         while (first < n && line_[first] == ' ') {
             ++first;
         }
-        if (first == n) {
-            return none(); // empty or blank line (also the LF of a CRLF)
+        if (overflow || bad) {
+            e.kind = ParseEvent::Kind::Error;
+            e.error = overflow ? CommandError::LineTooLong : CommandError::NonPrintable;
+        } else if (first < n) { // else an empty or blank line (also the LF of a CRLF): none
+            const auto r = parse_command_line(line_ + first, n - first);
+            e.kind = r.ok() ? ParseEvent::Kind::Command : ParseEvent::Kind::Error;
+            if (r.ok()) {
+                e.command = r.value();
+            } else {
+                e.error = r.error();
+            }
         }
-        const auto r = parse_command_line(line_ + first, n - first);
-        if (!r.ok()) {
-            return ParseEvent{ParseEvent::Kind::Error, {}, r.error()};
-        }
-        return ParseEvent{ParseEvent::Kind::Command, r.value(), CommandError::UnknownCommand};
+        return e;
     }
 
     char line_[kCommandLineCapacity] = {};
