@@ -43,7 +43,11 @@ template <class T, Tunable U = Tunable::all> class Classic : public FilterBase<T
     /// The default settings with gain `beta` (validated like configure(); on error nothing
     /// changes). The way to tune a Tunable::beta filter; any filter accepts it.
     FUSION_INLINE SettingsError set_beta(float beta) {
-        return apply_settings<Classic>(with_beta<Settings>(beta), c_);
+        return apply_settings<Classic>(with_beta<Settings>(beta), c_, U == Tunable::beta);
+    }
+    /// The coefficients that depend on the gain (all that set_beta() changes).
+    static constexpr void copy_gain(const Coefficients& from, Coefficients& to) {
+        to.beta = from.beta;
     }
     void reset() { this->reset_base(); }
     constexpr Flags flags() const { return Flags{!this->initialised_, false, false, false}; }

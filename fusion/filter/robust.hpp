@@ -114,7 +114,12 @@ template <class T, Tunable U = Tunable::all> class Robust : public FilterBase<T>
     /// The default settings with gain `beta` (validated like configure(); on error nothing
     /// changes). The way to tune a Tunable::beta filter; any filter accepts it.
     FUSION_INLINE SettingsError set_beta(float beta) {
-        return apply_settings<Robust>(with_beta<Settings>(beta), c_);
+        return apply_settings<Robust>(with_beta<Settings>(beta), c_, U == Tunable::beta);
+    }
+    /// The coefficients that depend on the gain (all that set_beta() changes).
+    static constexpr void copy_gain(const Coefficients& from, Coefficients& to) {
+        to.beta = from.beta;
+        to.startup_slope = from.startup_slope;
     }
     void reset() {
         this->reset_base();

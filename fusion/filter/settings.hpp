@@ -144,13 +144,19 @@ template <class Settings> constexpr Settings with_beta(float beta) {
     return s;
 }
 
-/// Validates `s` and, when valid, stores Filter::coefficients(s) in `c`; otherwise `c` stays as
-/// it was (the filters' configure() and set_beta()).
+/// Validates `s` and, when valid, stores Filter::coefficients(s) in `c`, or with `gain_only`
+/// just the gain-dependent ones (Filter::copy_gain; a Tunable::beta filter reads no other);
+/// otherwise `c` stays as it was (the filters' configure() and set_beta()).
 template <class Filter, class Settings, class Coefficients>
-FUSION_INLINE constexpr SettingsError apply_settings(const Settings& s, Coefficients& c) {
+FUSION_INLINE constexpr SettingsError apply_settings(const Settings& s, Coefficients& c,
+                                                     bool gain_only = false) {
     const SettingsError e = validate(s);
     if (e == SettingsError::ok) {
-        c = Filter::coefficients(s);
+        if (gain_only) {
+            Filter::copy_gain(Filter::coefficients(s), c);
+        } else {
+            c = Filter::coefficients(s);
+        }
     }
     return e;
 }
