@@ -112,6 +112,28 @@ template <class T> constexpr Quaternion<T> mul_axis(const Quaternion<T>& q, int 
     }
 }
 
+/// The axes Bernardes-Viollet works on, for a sequence and convention. The method is stated for
+/// extrinsic sequences: an intrinsic one is the extrinsic one with axes and angles reversed. A
+/// proper sequence (i == k) takes the remaining axis as k. `sign` is +1 for an even permutation
+/// (i, j, k) of (0, 1, 2), -1 for an odd one. (to_euler here and fusion/fixed/euler.hpp.)
+struct EulerIndices {
+    int i, j, k, sign;
+    bool extrinsic, proper;
+};
+
+constexpr EulerIndices euler_indices(EulerSequence seq, EulerConvention convention) {
+    const EulerAxes ax = euler_axes(seq);
+    const bool extrinsic = convention == EulerConvention::extrinsic;
+    const int i = extrinsic ? ax.first : ax.third;
+    const int j = ax.second;
+    int k = extrinsic ? ax.third : ax.first;
+    const bool proper = i == k;
+    if (proper) {
+        k = 3 - i - j;
+    }
+    return {i, j, k, (i - j) * (j - k) * (k - i) / 2, extrinsic, proper};
+}
+
 template <class T> Quaternion<T> axis_quaternion(int axis, T angle_rad) {
     return mul_axis(Quaternion<T>::identity(), axis, cos(angle_rad / T(2)), sin(angle_rad / T(2)));
 }
@@ -146,19 +168,11 @@ template <class T>
 EulerResult<T> to_euler(EulerSequence seq, EulerConvention convention, const Quaternion<T>& q_in) {
     // One sign of q so that q and -q give bit-identical angles.
     const Quaternion<T> q = q_in.w < T(0) ? -q_in : q_in;
-    const EulerAxes ax = euler_axes(seq);
-    const bool extrinsic = convention == EulerConvention::extrinsic;
-    // Bernardes-Viollet is stated for extrinsic sequences: an intrinsic sequence is the extrinsic
-    // one with axes and angles reversed.
-    const int i = extrinsic ? ax.first : ax.third;
-    const int j = ax.second;
-    int k = extrinsic ? ax.third : ax.first;
-    const bool proper = i == k;
-    if (proper) {
-        k = 3 - i - j;
-    }
-    // +1 for an even permutation (i, j, k) of (0, 1, 2), -1 for an odd one.
-    const int sign_i = (i - j) * (j - k) * (k - i) / 2;
+    const detail::EulerIndices ix = detail::euler_indices(seq, convention);
+    const bool extrinsic = ix.extrinsic;
+    const int i = ix.i, j = ix.j, k = ix.k;
+    const bool proper = ix.proper;
+    const int sign_i = ix.sign;
     const T sign = T(sign_i);
     const T qi = detail::axis_component(q, i), qj = detail::axis_component(q, j);
     const T qk = detail::axis_component(q, k) * sign;

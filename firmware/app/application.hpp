@@ -15,6 +15,7 @@
 #include "firmware/protocol/format.hpp"
 #include "firmware/protocol/output.hpp"
 #include "firmware/protocol/rate.hpp"
+#include "fusion/fixed/euler.hpp"
 #include "hal/uart.hpp"
 
 namespace app {
@@ -227,16 +228,11 @@ class Application {
             }
             break;
         case CommandKind::SetEuler:
-            if constexpr (Filters::kFloat) {
-                euler_enabled_ = c.euler_enabled;
-                euler_sequence_ = c.euler_sequence;
-                euler_convention_ = c.euler_convention;
-                divider_ = choose_divider(requested_divider_);
-                message(c.euler_enabled ? "ok: euler columns on" : "ok: euler columns off", "");
-            } else {
-                ++counters_.command_errors;
-                message("error: ", "euler columns need float maths (not in fixed-point builds)");
-            }
+            euler_enabled_ = c.euler_enabled;
+            euler_sequence_ = c.euler_sequence;
+            euler_convention_ = c.euler_convention;
+            divider_ = choose_divider(requested_divider_);
+            message(c.euler_enabled ? "ok: euler columns on" : "ok: euler columns off", "");
             break;
         }
     }
@@ -310,16 +306,17 @@ class Application {
             std::uint8_t frame[protocol::kSampleFrameSize];
             uart_.write(frame, protocol::encode_sample_frame(sample, frame));
         } else {
+            // The angles of the quaternion this very line carries, in integers (every build).
             protocol::EulerDeg euler{};
-            const protocol::EulerDeg* euler_ptr = nullptr;
-            if constexpr (Filters::kFloat) {
-                if (euler_enabled_) {
-                    euler = filters_.euler_deg(euler_sequence_, euler_convention_);
-                    euler_ptr = &euler;
-                }
+            if (euler_enabled_) {
+                using namespace fusion::fixed;
+                const EulerAngles32 e =
+                    to_euler_q30(euler_sequence_, euler_convention_, sample.quat_q30);
+                euler = {degrees_q22(e.first), degrees_q22(e.second), degrees_q22(e.third)};
             }
             char line[protocol::kMaxTextLine];
-            write_text(line, protocol::encode_text_line(sample, settings().text, euler_ptr, line));
+            write_text(line, protocol::encode_text_line(sample, settings().text,
+                                                        euler_enabled_ ? &euler : nullptr, line));
         }
         ++counters_.outputs;
     }

@@ -114,16 +114,6 @@ class FloatFilters {
         return classic_.rejected_count() + robust_.rejected_count();
     }
 
-    /// Euler angles of the current estimate in degrees (fusion/euler.hpp conventions).
-    [[nodiscard]] protocol::EulerDeg euler_deg(fusion::EulerSequence seq,
-                                               fusion::EulerConvention convention) const {
-        const auto& q =
-            choice_ == FilterChoice::Classic ? classic_.quaternion() : robust_.quaternion();
-        const auto e = fusion::to_euler(seq, convention, q).angles;
-        constexpr float deg = 57.295779513082321f;
-        return protocol::EulerDeg{e.first * deg, e.second * deg, e.third * deg};
-    }
-
   private:
     // Only the gain is tunable here (set_beta): the other settings are the defaults' constants.
     FilterChoice choice_ = kDefault;

@@ -4,9 +4,11 @@
 //   sequence,time_us,qw,qx,qy,qz[,e1_deg,e2_deg,e3_deg],flags\r\n
 // e.g. "42,420000,0.9999997,-0.0001234,0.0007000,0.0000000,0\r\n". Quaternion components are
 // written from the same Q30 values binary mode sends, with a fixed number of decimals; flags in
-// decimal. Euler angles are optional and passed in by the caller in degrees, in whatever
-// sequence it chose (it names the sequence in the header line); this encoder does no rotation
-// maths. Lines that are not samples (header, replies, status) start with '#'.
+// decimal. Euler angles are optional and passed in by the caller in fixed-point degrees
+// (EulerDeg), in whatever sequence it chose (it names the sequence in the header line); this
+// encoder does no rotation maths. Both the quaternion and the angles are written exactly rounded
+// (ties to even) from their fixed-point values. Lines that are not samples (header, replies,
+// status) start with '#'.
 #include <cstddef>
 #include <cstdint>
 
@@ -20,16 +22,31 @@ struct TextOptions {
     std::uint8_t euler_decimals = 2; ///< 0..3 (clamped)
 };
 
-/// Three Euler angles in degrees, in the order of the caller's rotation sequence.
+/// Three Euler angles in degrees as fixed point, value / 2^kEulerDegBits (2.4e-7 degree), in
+/// the order of the caller's rotation sequence (fusion::fixed::to_euler_q30 and degrees_q22 give
+/// them from the line's own quaternion). kEulerNone is written "nan".
+inline constexpr int kEulerDegBits = 22;
+inline constexpr std::int32_t kEulerNone = INT32_MIN;
 struct EulerDeg {
-    float first;
-    float second;
-    float third;
+    std::int32_t first;
+    std::int32_t second;
+    std::int32_t third;
 };
 
-/// Euler angles beyond +-kMaxEulerDeg (or not finite) are written "nan": angles from a
-/// quaternion never are, and the bound keeps the line length bounded.
-inline constexpr float kMaxEulerDeg = 360.0f;
+/// Angles beyond +-kMaxEulerDeg are written "nan" too: angles from a quaternion never are, and
+/// the bound keeps the line length bounded.
+inline constexpr std::int32_t kMaxEulerDeg = 360 << kEulerDegBits;
+
+/// Degrees as the fixed point of EulerDeg, rounded to nearest; NaN -> kEulerNone, and beyond
+/// +-512 degrees (outside the int32 range of 2^-22 degree) kEulerNone as well. For hosts and
+/// tests: the firmware computes its angles in integers.
+constexpr std::int32_t euler_deg_fixed(double degrees) {
+    if (!(degrees > -512.0 && degrees < 512.0)) {
+        return kEulerNone;
+    }
+    const double scaled = degrees * 4194304.0; // 2^22
+    return static_cast<std::int32_t>(scaled < 0.0 ? scaled - 0.5 : scaled + 0.5);
+}
 
 namespace detail {
 constexpr unsigned clamp_quat_decimals(unsigned d) {
@@ -69,11 +86,13 @@ constexpr std::size_t encode_text_line(const Sample& s, const TextOptions& optio
     }
     if (euler != nullptr) {
         const unsigned ed = detail::clamp_euler_decimals(options.euler_decimals);
-        const float angles[3] = {euler->first, euler->second, euler->third};
-        for (float a : angles) {
+        const std::int32_t angles[3] = {euler->first, euler->second, euler->third};
+        for (const std::int32_t a : angles) {
             out[n++] = ',';
-            if (a >= -kMaxEulerDeg && a <= kMaxEulerDeg) { // false for NaN
-                n += format_fixed(out + n, a, ed);
+            if (a >= -kMaxEulerDeg && a <= kMaxEulerDeg) { // false for kEulerNone
+                const bool negative = a < 0;
+                const auto magnitude = static_cast<std::uint32_t>(negative ? -a : a);
+                n += detail::format_binary_fixed(out + n, negative, magnitude, -kEulerDegBits, ed);
             } else {
                 n += detail::copy_text(out + n, "nan");
             }

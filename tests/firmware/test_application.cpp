@@ -4,10 +4,13 @@
 // implementation independent of the encoder.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <sstream>
 #include <string>
 #include <vector>
 
 #include "firmware/app/application.hpp"
+#include "fusion/euler.hpp"
 #include "hal/host/fault_bus.hpp"
 #include "hal/host/mpu6050_model.hpp"
 #include "hal/host/sim_clock.hpp"
@@ -72,6 +75,69 @@ std::uint8_t all_flags(const std::string& bytes) {
     decoder.feed(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size());
     decoder.finish();
     return flags;
+}
+
+/// The sample lines of a text stream, split into their comma-separated numbers.
+std::vector<std::vector<double>> text_rows(const std::string& bytes) {
+    std::vector<std::vector<double>> rows;
+    std::istringstream in{bytes};
+    for (std::string line; std::getline(in, line);) {
+        if (line.empty() || line[0] == '#') {
+            continue;
+        }
+        std::vector<double> row;
+        std::istringstream fields{line};
+        for (std::string f; std::getline(fields, f, ',');) {
+            row.push_back(std::stod(f));
+        }
+        rows.push_back(row);
+    }
+    return rows;
+}
+
+/// Euler columns on: every line carries the angles of its own quaternion, in degrees with two
+/// decimals, as the double fusion::to_euler gives them (test_euler.cpp checks that against
+/// Eigen), for an intrinsic and an extrinsic sequence, while the estimate turns and tilts.
+TEST(Application, TextLinesCarryTheEulerAnglesOfTheirOwnQuaternion) {
+    app::AppSettings settings;
+    settings.mode = protocol::OutputMode::Text;
+    Rig rig{settings};
+    // Tilted about 20 degrees (1 g at +-2 g scale) and turning at 7 deg/s about z (+-250 dps).
+    rig.model.serve(
+        std::vector<hal::host::ModelSample>(2000, {5000, -3000, 15000, -3920, 100, -80, 900}));
+    ASSERT_TRUE(rig.application.bring_up().ok());
+    for (const char* command : {"euler ZYX\n", "euler xzx\n"}) {
+        const bool intrinsic = command[6] == 'Z';
+        StringSource rx{command};
+        rig.application.poll_commands(rx);
+        rig.uart.bytes.clear();
+        for (int i = 0; i < 400; ++i) {
+            ASSERT_TRUE(rig.tick().ok());
+        }
+        const auto rows = text_rows(rig.uart.bytes);
+        // 95-byte lines at 200 Hz do not fit 115200 baud: the divider went up to 2.
+        ASSERT_EQ(rig.application.divider(), 2U);
+        ASSERT_EQ(rows.size(), 200U);
+        double turned = 0.0;
+        for (const auto& r : rows) {
+            ASSERT_EQ(r.size(), 10U); // seq, t_us, 4 components, 3 angles, flags
+            const fusion::Quaterniond q = fusion::Quaterniond{r[2], r[3], r[4], r[5]}.normalized();
+            const auto ref = intrinsic
+                                 ? fusion::to_euler_deg(fusion::EulerSequence::ZYX,
+                                                        fusion::EulerConvention::intrinsic, q)
+                                 : fusion::to_euler_deg(fusion::EulerSequence::XZX,
+                                                        fusion::EulerConvention::extrinsic, q);
+            const double expected[3] = {ref.angles.first, ref.angles.second, ref.angles.third};
+            for (std::size_t k = 0; k < 3; ++k) {
+                // Half a unit of the second decimal, plus the 7-decimal rounding of the line's
+                // quaternion (1e-5 degree); angles at +-180 compare modulo a turn.
+                EXPECT_LE(std::abs(std::remainder(r[6 + k] - expected[k], 360.0)), 0.00501)
+                    << command << " angle " << k << ": " << r[6 + k] << " vs " << expected[k];
+            }
+            turned = std::max(turned, std::abs(r[6] - rows.front()[6]));
+        }
+        EXPECT_GT(turned, 1.0) << command; // the angles really moved
+    }
 }
 
 TEST(Application, ReportsTheSensorOnTheUartAfterBringUp) {

@@ -18,6 +18,11 @@ std::string line(const protocol::Sample& s, const protocol::TextOptions& o,
 
 const protocol::Sample kSample{42, 420000, {1 << 30, 0, -(1 << 29), 1 << 28}, 0};
 
+protocol::EulerDeg deg(double a, double b, double c) {
+    return {protocol::euler_deg_fixed(a), protocol::euler_deg_fixed(b),
+            protocol::euler_deg_fixed(c)};
+}
+
 TEST(TextLine, WritesSequenceTimeQuaternionAndFlagsAsCsv) {
     EXPECT_EQ(line(kSample, {}, nullptr),
               "42,420000,1.0000000,0.0000000,-0.5000000,0.2500000,0\r\n");
@@ -33,7 +38,7 @@ TEST(TextLine, RoundsQ30ToTheChosenDecimals) {
 }
 
 TEST(TextLine, AppendsEulerAnglesPassedInByTheCaller) {
-    const protocol::EulerDeg e{10.0f, -45.5f, 180.0f};
+    const protocol::EulerDeg e = deg(10.0, -45.5, 180.0);
     EXPECT_EQ(line(kSample, {7, 2}, &e),
               "42,420000,1.0000000,0.0000000,-0.5000000,0.2500000,10.00,-45.50,180.00,0\r\n");
     EXPECT_EQ(
@@ -41,8 +46,8 @@ TEST(TextLine, AppendsEulerAnglesPassedInByTheCaller) {
         "42,420000,1.0000000,0.0000000,-0.5000000,0.2500000,10,-46,180,0\r\n"); // -45.5 -> even
 }
 
-TEST(TextLine, WritesNanForAnglesThatAreNotFiniteOrBeyond360) {
-    const protocol::EulerDeg e{std::numeric_limits<float>::quiet_NaN(), 400.0f, -360.0f};
+TEST(TextLine, WritesNanForAnglesThatAreNoneOrBeyond360) {
+    const protocol::EulerDeg e = deg(std::numeric_limits<double>::quiet_NaN(), 400.0, -360.0);
     EXPECT_EQ(line(kSample, {7, 1}, &e),
               "42,420000,1.0000000,0.0000000,-0.5000000,0.2500000,nan,nan,-360.0,0\r\n");
 }
@@ -54,7 +59,7 @@ TEST(TextLine, NeverExceedsTheStatedMaximumLength) {
         {std::numeric_limits<std::int32_t>::min(), std::numeric_limits<std::int32_t>::min(),
          std::numeric_limits<std::int32_t>::min(), std::numeric_limits<std::int32_t>::min()},
         0xFF};
-    const protocol::EulerDeg e{-360.0f, -359.999f, -123.456f};
+    const protocol::EulerDeg e = deg(-360.0, -359.999, -123.456);
     for (std::uint8_t qd = 0; qd <= 12; ++qd) {
         for (std::uint8_t ed = 0; ed <= 5; ++ed) {
             const protocol::TextOptions o{qd, ed};

@@ -12,6 +12,7 @@
 #include <cstdlib>
 #include <random>
 #include <string>
+#include <vector>
 
 #include "fusion/orientation.hpp"
 
@@ -113,6 +114,28 @@ inline fusion::Quaterniond to_double(const fusion::Quaternionf& q) {
 inline Eigen::Vector3d eigen_axis(int axis) {
     return axis == 0 ? Eigen::Vector3d::UnitX()
                      : (axis == 1 ? Eigen::Vector3d::UnitY() : Eigen::Vector3d::UnitZ());
+}
+
+/// Every Euler sequence under both conventions (test_euler.cpp, test_euler_fixed.cpp).
+struct Case {
+    fusion::EulerSequence seq;
+    fusion::EulerConvention convention;
+};
+
+inline std::string name_of(const Case& c) {
+    return std::string(fusion::euler_sequence_name(c.seq)) +
+           (c.convention == fusion::EulerConvention::intrinsic ? " intrinsic" : " extrinsic");
+}
+
+inline std::vector<Case> all_cases() {
+    std::vector<Case> cases;
+    for (int s = 0; s < fusion::euler_sequence_count; ++s) {
+        for (fusion::EulerConvention c :
+             {fusion::EulerConvention::intrinsic, fusion::EulerConvention::extrinsic}) {
+            cases.push_back({static_cast<fusion::EulerSequence>(s), c});
+        }
+    }
+    return cases;
 }
 
 } // namespace maths_test

@@ -11,30 +11,13 @@ using fusion::EulerAngles;
 using fusion::EulerConvention;
 using fusion::EulerSequence;
 using fusion::Quaterniond;
+using maths_test::all_cases;
+using maths_test::Case;
+using maths_test::name_of;
 using maths_test::Rng;
 
 constexpr int kCasesPerSequence = 2000;
 const double kPi = fusion::pi_v<double>;
-
-struct Case {
-    EulerSequence seq;
-    EulerConvention convention;
-};
-
-std::string name_of(const Case& c) {
-    return std::string(fusion::euler_sequence_name(c.seq)) +
-           (c.convention == EulerConvention::intrinsic ? " intrinsic" : " extrinsic");
-}
-
-std::vector<Case> all_cases() {
-    std::vector<Case> cases;
-    for (int s = 0; s < fusion::euler_sequence_count; ++s) {
-        for (EulerConvention c : {EulerConvention::intrinsic, EulerConvention::extrinsic}) {
-            cases.push_back({static_cast<EulerSequence>(s), c});
-        }
-    }
-    return cases;
-}
 
 /// The definition, built by Eigen: intrinsic R = R1(a) R2(b) R3(c), extrinsic R = R3(c) R2(b)
 /// R1(a).

@@ -69,7 +69,8 @@ TEST(TextDecoder, RoundTripsFirmwareLinesWithAndWithoutEulerAngles) {
                         t0 + 5000U * k,
                         {q(rng), q(rng), q(rng), q(rng)},
                         static_cast<std::uint8_t>(any(rng) & 0xFFU)});
-        const protocol::EulerDeg e{angle(rng), angle(rng), std::numeric_limits<float>::quiet_NaN()};
+        const protocol::EulerDeg e{protocol::euler_deg_fixed(angle(rng)),
+                                   protocol::euler_deg_fixed(angle(rng)), protocol::kEulerNone};
         bytes += decode_test::text_line(sent.back(), k % 2 == 0 ? &e : nullptr);
     }
     const Collected c = decode(bytes, 13);
