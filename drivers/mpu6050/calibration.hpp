@@ -4,6 +4,7 @@
 // moves: a gyro axis spreads more than `max_gyro_spread_dps`, the accelerometer magnitude spreads
 // more than `max_accel_spread_g`, or its mean is not 1 g within `max_gravity_error_g` (which
 // also catches a wrong accel scale, the "2x gravity" bug users report).
+#include <cmath>
 #include <cstdint>
 
 #include "drivers/mpu6050/mpu6050.hpp"
@@ -37,20 +38,6 @@ constexpr std::int16_t offset_units_for_dps(float dps) {
     return static_cast<std::int16_t>(r);
 }
 
-namespace detail {
-/// sqrt by Newton iteration (no libm needed on the soft-float targets); x >= 0.
-constexpr float sqrt_newton(float x) {
-    if (!(x > 0.0f)) {
-        return 0.0f;
-    }
-    float r = x > 1.0f ? x : 1.0f;
-    for (int i = 0; i < 30; ++i) {
-        r = 0.5f * (r + x / r);
-    }
-    return r;
-}
-} // namespace detail
-
 template <class D>
 Result<GyroCalibration> calibrate_gyro_bias(D& d, const CalibrationOptions& o = {}) {
     if (const Status s = d.service(); !s.ok()) {
@@ -79,10 +66,10 @@ Result<GyroCalibration> calibrate_gyro_bias(D& d, const CalibrationOptions& o = 
             gmin[i] = r.gyro[i] < gmin[i] ? r.gyro[i] : gmin[i];
             gmax[i] = r.gyro[i] > gmax[i] ? r.gyro[i] : gmax[i];
             gsum[i] += r.gyro[i];
-            const float a = static_cast<float>(r.accel[i]) / a_lsb;
+            const auto a = static_cast<float>(r.accel[i]);
             n2 += a * a;
         }
-        const float norm = detail::sqrt_newton(n2);
+        const float norm = std::sqrt(n2) / a_lsb; // g; one vsqrt.f32 on the Cortex-M4F
         norm_min = norm < norm_min ? norm : norm_min;
         norm_max = norm > norm_max ? norm : norm_max;
         norm_sum += norm;

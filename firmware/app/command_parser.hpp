@@ -60,11 +60,12 @@ constexpr bool parse_euler(const Token& t, Command& c) {
     if (!upper && !lower) {
         return false;
     }
+    // Matched against the axes table, whose axis 0, 1, 2 is X, Y, Z (no names table in flash).
+    const auto axis = [&t](std::size_t i) { return to_upper(t.text[i]) - 'X'; };
     for (int k = 0; k < fusion::euler_sequence_count; ++k) {
         const auto seq = static_cast<fusion::EulerSequence>(k);
-        const char* name = fusion::euler_sequence_name(seq);
-        if (to_upper(t.text[0]) == name[0] && to_upper(t.text[1]) == name[1] &&
-            to_upper(t.text[2]) == name[2]) {
+        const fusion::EulerAxes ax = fusion::euler_axes(seq);
+        if (axis(0) == ax.first && axis(1) == ax.second && axis(2) == ax.third) {
             c.euler_sequence = seq;
             c.euler_convention =
                 upper ? fusion::EulerConvention::intrinsic : fusion::EulerConvention::extrinsic;

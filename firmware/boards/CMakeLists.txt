@@ -48,15 +48,14 @@ endif()
 # The board interface: the common accessors (and on the QEMU boards the common init and exit)
 # over the objects of the board's board.cpp (common/board_state.hpp).
 set(board_sources common/startup.cpp common/fault.cpp common/board_state.cpp common/mem.cpp
-    common/libm_atan2f.cpp ${FIRMWARE_BOARD}/board.cpp)
+    ${FIRMWARE_BOARD}/board.cpp)
 if(board_qemu_machine)
     list(APPEND board_sources common/qemu_board.cpp)
 endif()
 add_library(board_support OBJECT ${board_sources})
-# memcpy/memset/atan2f as real code, not LTO bytecode: calls to them appear only during code
+# memcpy/memset as real code, not LTO bytecode: calls to them appear only during code
 # generation, after link-time optimisation would have discarded their unreferenced definitions.
-set_source_files_properties(common/mem.cpp common/libm_atan2f.cpp
-                            PROPERTIES COMPILE_OPTIONS -fno-lto)
+set_source_files_properties(common/mem.cpp PROPERTIES COMPILE_OPTIONS -fno-lto)
 target_link_libraries(board_support PUBLIC hal hal_cortex_m ${board_hal} PRIVATE project_warnings)
 target_include_directories(board_support PUBLIC ${PROJECT_SOURCE_DIR})
 
