@@ -255,11 +255,31 @@ class Application {
         return SensorRanges{sensor_.config().gyro_range, sensor_.config().accel_range};
     }
 
+    /// The requested divider, raised to protocol::min_divider when the link cannot carry it.
     std::uint32_t choose_divider(std::uint32_t requested) {
         requested_divider_ = requested == 0U ? 1U : requested;
-        return protocol::choose_divider(
-            requested_divider_, period_us_, settings().baud,
-            protocol::bytes_per_sample(mode_, settings().text, euler_enabled_));
+        const std::uint32_t floor_div = min_divider();
+        return requested_divider_ < floor_div ? floor_div : requested_divider_;
+    }
+
+    /// protocol::min_divider for the current mode. With FixedConfig the three cases (binary,
+    /// text, text with Euler columns) are a table made at compile time.
+    [[nodiscard]] std::uint32_t min_divider() const {
+        if constexpr (Config::kFixed) {
+            constexpr auto of = [](protocol::OutputMode mode, bool euler) {
+                return protocol::min_divider(
+                    kFixedPeriodUs<Config>, Config::settings.baud,
+                    protocol::bytes_per_sample(mode, Config::settings.text, euler));
+            };
+            constexpr std::uint32_t kTable[3] = {of(protocol::OutputMode::Binary, false),
+                                                 of(protocol::OutputMode::Text, false),
+                                                 of(protocol::OutputMode::Text, true)};
+            return kTable[mode_ == protocol::OutputMode::Binary ? 0 : (euler_enabled_ ? 2 : 1)];
+        } else {
+            return protocol::min_divider(
+                period_us_, settings().baud,
+                protocol::bytes_per_sample(mode_, settings().text, euler_enabled_));
+        }
     }
 
     bool set_beta(const Decimal& beta) {

@@ -15,10 +15,10 @@ inline constexpr std::uintptr_t I2C1_BASE = 0x40005400;
 
 enum class I2c1Pins : std::uint8_t { PB6_PB7, PB8_PB9 };
 
-/// Pin and clock policy for the shared master (see i2c_v1.hpp).
-class I2c1PinControl {
+/// Pin and clock policy for the shared master (see i2c_v1.hpp), for the pin pair `Pins` chosen at
+/// compile time: every pin mask is a constant (180 B less flash than a run-time choice).
+template <I2c1Pins Pins> class I2c1PinControl {
   public:
-    explicit I2c1PinControl(I2c1Pins pins) : scl_pin_{pins == I2c1Pins::PB6_PB7 ? 6u : 8u} {}
     void enable_clocks();
     void reset_peripheral();
     void to_i2c();
@@ -29,14 +29,15 @@ class I2c1PinControl {
     [[nodiscard]] bool sda_is_high() const;
 
   private:
-    std::uint32_t scl_pin_;
+    static constexpr std::uint32_t kScl = Pins == I2c1Pins::PB6_PB7 ? 6U : 8U;
+    static constexpr std::uint32_t kSda = kScl + 1U;
 };
 
-class I2c1 {
+/// I2C1 on the pin pair `Pins` (I2c1: PB6/PB7, the Black Pill's).
+template <I2c1Pins Pins = I2c1Pins::PB6_PB7> class I2c1Bus {
   public:
     /// `pclk1_hz`: the APB1 clock (50 MHz at 100 MHz SYSCLK); `bus_hz`: 100'000 or 400'000.
-    I2c1(cortex_m::SysTickClock& clock, std::uint32_t pclk1_hz, std::uint32_t bus_hz,
-         I2c1Pins pins = I2c1Pins::PB6_PB7);
+    I2c1Bus(cortex_m::SysTickClock& clock, std::uint32_t pclk1_hz, std::uint32_t bus_hz);
 
     /// Clocks, pins, timing; recovers a stuck bus first. BusBusy if it stays stuck.
     I2cStatus init();
@@ -47,9 +48,17 @@ class I2c1 {
     [[nodiscard]] const stm32::i2c_v1::Timing& timing() const { return master_.timing(); }
 
   private:
-    I2c1PinControl pins_;
-    stm32::i2c_v1::Master<I2c1PinControl, cortex_m::SysTickClock> master_;
+    I2c1PinControl<Pins> pins_;
+    stm32::i2c_v1::Master<I2c1PinControl<Pins>, cortex_m::SysTickClock> master_;
 };
+
+// Both pin pairs are instantiated in i2c.cpp.
+extern template class I2c1PinControl<I2c1Pins::PB6_PB7>;
+extern template class I2c1PinControl<I2c1Pins::PB8_PB9>;
+extern template class I2c1Bus<I2c1Pins::PB6_PB7>;
+extern template class I2c1Bus<I2c1Pins::PB8_PB9>;
+
+using I2c1 = I2c1Bus<>;
 
 static_assert(is_i2c_bus_v<I2c1>);
 

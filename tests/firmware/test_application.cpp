@@ -140,6 +140,52 @@ TEST(Application, TextLinesCarryTheEulerAnglesOfTheirOwnQuaternion) {
     }
 }
 
+// The boards' form: every setting a compile-time constant (app::FixedConfig).
+constexpr mpu6050::Config kFixedSensor{};
+constexpr app::AppSettings fixed_settings() {
+    app::AppSettings s{};
+    s.mode = protocol::OutputMode::Text;
+    s.baud = 57600; // the text lines do not fit at 200 Hz: the divider table matters
+    return s;
+}
+constexpr app::AppSettings kFixedSettings = fixed_settings();
+using FixedApp = app::Application<Bus, SimClock, StringSink, app::FloatFilters,
+                                  app::FixedConfig<kFixedSensor, kFixedSettings>>;
+
+/// A FixedConfig application gives the very bytes a run-time one with the same settings gives,
+/// through mode, divider and Euler changes (its dividers come from a compile-time table).
+TEST(Application, FixedConfigBehavesLikeTheRunTimeConfig) {
+    Rig runtime{kFixedSettings};
+    SimClock clock;
+    Mpu6050Model model{clock};
+    Bus bus{model};
+    StringSink uart;
+    FixedApp fixed{bus, clock, uart};
+    const std::vector<hal::host::ModelSample> stream(3000,
+                                                     {5000, -3000, 15000, -3920, 100, -80, 900});
+    runtime.model.serve(stream);
+    model.serve(stream);
+    ASSERT_TRUE(runtime.application.bring_up().ok());
+    ASSERT_TRUE(fixed.bring_up().ok());
+    EXPECT_EQ(fixed.period_us(), runtime.application.period_us());
+    for (const char* command : {"", "euler ZYX\n", "mode binary\n", "div 1\n", "mode text\n",
+                                "euler off\n", "rate 7\n", "euler xyz\n"}) {
+        StringSource a{command};
+        StringSource b{command};
+        runtime.application.poll_commands(a);
+        fixed.poll_commands(b);
+        EXPECT_EQ(fixed.divider(), runtime.application.divider()) << command;
+        for (int i = 0; i < 60; ++i) {
+            ASSERT_TRUE(runtime.tick().ok());
+            clock.advance_us(fixed.period_us());
+            ASSERT_TRUE(fixed.step().ok());
+        }
+    }
+    EXPECT_GT(runtime.application.divider(), 1U);
+    ASSERT_FALSE(uart.bytes.empty());
+    EXPECT_EQ(uart.bytes, runtime.uart.bytes);
+}
+
 TEST(Application, ReportsTheSensorOnTheUartAfterBringUp) {
     Rig rig;
     ASSERT_TRUE(rig.application.bring_up().ok());
