@@ -345,32 +345,42 @@ class Application {
         uart_.write(reinterpret_cast<const std::uint8_t*>(text), n);
     }
 
-    void message(const char* a, const char* b) {
+    /// A reply put together from text and numbers, sent as one message (text beyond the
+    /// buffer is dropped; the encoders bound it again).
+    struct Reply {
+        char text[96];
+        std::size_t n = 0;
+        Reply& operator<<(const char* s) {
+            for (; *s != '\0' && n < sizeof text; ++s) {
+                text[n++] = *s;
+            }
+            return *this;
+        }
+        Reply& operator<<(std::uint32_t v) {
+            if (n + protocol::kMaxDecDigits <= sizeof text) {
+                n += protocol::format_u64(text + n, v);
+            }
+            return *this;
+        }
+    };
+
+    void send(const Reply& r) {
         if (!settings().announce) {
             return;
         }
-        char text[96]; // the n characters copied are all that is read
-        std::size_t n = 0;
-        for (const char* p : {a, b}) {
-            for (; *p != '\0' && n < sizeof text; ++p) {
-                text[n++] = *p;
-            }
-        }
         if (mode_ == protocol::OutputMode::Binary) {
             std::uint8_t frame[protocol::kMaxMessageFrameSize];
-            uart_.write(frame, protocol::encode_message_frame(text, n, frame));
+            uart_.write(frame, protocol::encode_message_frame(r.text, r.n, frame));
         } else {
             char line[protocol::kMaxTextLine];
-            write_text(line, protocol::encode_text_message(text, n, line));
+            write_text(line, protocol::encode_text_message(r.text, r.n, line));
         }
     }
 
+    void message(const char* a, const char* b) { send(Reply{} << a << b); }
+
     /// The divider in force, which the baud rate may have raised above the one asked for.
-    void report_divider() {
-        char digits[protocol::kMaxDecDigits + 1];
-        digits[protocol::format_u64(digits, divider_)] = '\0';
-        message("ok: divider ", digits);
-    }
+    void report_divider() { send(Reply{} << "ok: divider " << divider_); }
 
     void report_sensor() {
         char hex[5];
@@ -383,32 +393,9 @@ class Application {
     }
 
     void report_status() {
-        char text[96]; // NUL-terminated after the last put
-        std::size_t n = 0;
-        const auto put = [&](const char* s) {
-            for (; *s != '\0' && n + 1 < sizeof text; ++s) {
-                text[n++] = *s;
-            }
-        };
-        const auto num = [&](std::uint64_t v) {
-            char digits[protocol::kMaxDecDigits];
-            const std::size_t k = protocol::format_u64(digits, v);
-            for (std::size_t i = 0; i < k && n + 1 < sizeof text; ++i) {
-                text[n++] = digits[i];
-            }
-        };
-        put("status: filter ");
-        put(to_string(filters_.selected()));
-        put(" samples ");
-        num(counters_.samples);
-        put(" errors ");
-        num(counters_.read_errors);
-        put(" missed ");
-        num(counters_.missed);
-        put(" div ");
-        num(divider_);
-        text[n] = '\0';
-        message(text, "");
+        send(Reply{} << "status: filter " << to_string(filters_.selected()) << " samples "
+                     << counters_.samples << " errors " << counters_.read_errors << " missed "
+                     << counters_.missed << " div " << divider_);
     }
 
     Clock& clock_;

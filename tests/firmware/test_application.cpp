@@ -186,6 +186,23 @@ TEST(Application, FixedConfigBehavesLikeTheRunTimeConfig) {
     EXPECT_EQ(uart.bytes, runtime.uart.bytes);
 }
 
+TEST(Application, StatusAndDividerRepliesNameTheFilterTheCountersAndTheDivider) {
+    app::AppSettings settings;
+    settings.mode = protocol::OutputMode::Text;
+    Rig rig{settings};
+    ASSERT_TRUE(rig.application.bring_up().ok());
+    for (int i = 0; i < 7; ++i) {
+        ASSERT_TRUE(rig.tick().ok());
+    }
+    ASSERT_TRUE(rig.tick(3).ok()); // two samples missed
+    rig.uart.bytes.clear();
+    StringSource rx{"status\ndiv 12\n"};
+    rig.application.poll_commands(rx);
+    // div 2: 71-byte lines at 200 Hz need 142,000 baud, more than 115200 carries.
+    EXPECT_EQ(rig.uart.bytes, "# status: filter robust samples 8 errors 0 missed 2 div 2\r\n"
+                              "# ok: divider 12\r\n");
+}
+
 TEST(Application, ReportsTheSensorOnTheUartAfterBringUp) {
     Rig rig;
     ASSERT_TRUE(rig.application.bring_up().ok());
