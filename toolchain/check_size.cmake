@@ -1,40 +1,36 @@
 # cmake -DSIZE=arm-none-eabi-size -DELF=image.elf -DMAX_FLASH=bytes -DMAX_RAM=bytes
 #       -P check_size.cmake
 # The flash and static RAM of a firmware image against its budget (issue 6: the Cortex-M4F
-# application at most 16 KB of flash and 4 KB of static RAM). Flash: every section loaded from
-# flash (.isr_vector, .text, .ARM.exidx, .init_array, .data's initial values); static RAM: .data
-# and .bss. The stack reservation is not static data: its own check is toolchain/check_stack.sh.
-cmake_policy(SET CMP0057 NEW) # if(IN_LIST) in script mode
+# application at most 16 KB of flash and 4 KB of static RAM). Flash = text + data, static RAM =
+# data + bss less the stack reservation (not static data: toolchain/check_stack.sh checks it).
 foreach(var SIZE ELF MAX_FLASH MAX_RAM)
     if(NOT DEFINED ${var})
         message(FATAL_ERROR "check_size: ${var} not set")
     endif()
 endforeach()
-execute_process(COMMAND ${SIZE} -A ${ELF} OUTPUT_VARIABLE table RESULT_VARIABLE rc
+# Berkeley totals: text = every allocated read-only section (vectors, code, constants, exidx),
+# data = allocated sections with contents in RAM (their initial values are in flash too), bss =
+# allocated sections without contents, the stack reservation among them. So nothing a future
+# section adds escapes the sums.
+execute_process(COMMAND ${SIZE} -B -d ${ELF} OUTPUT_VARIABLE berkeley RESULT_VARIABLE rc
+                ERROR_VARIABLE err)
+if(NOT rc EQUAL 0 OR NOT berkeley MATCHES "\n *([0-9]+)[ \t]+([0-9]+)[ \t]+([0-9]+)")
+    message(FATAL_ERROR "check_size: ${SIZE} -B failed on ${ELF}: ${err}${berkeley}")
+endif()
+set(text ${CMAKE_MATCH_1})
+set(data ${CMAKE_MATCH_2})
+set(bss ${CMAKE_MATCH_3})
+execute_process(COMMAND ${SIZE} -A -d ${ELF} OUTPUT_VARIABLE sections RESULT_VARIABLE rc
                 ERROR_VARIABLE err)
 if(NOT rc EQUAL 0)
-    message(FATAL_ERROR "check_size: ${SIZE} failed on ${ELF}: ${err}")
+    message(FATAL_ERROR "check_size: ${SIZE} -A failed on ${ELF}: ${err}")
 endif()
-set(flash 0)
-set(ram 0)
-set(seen "")
-string(REPLACE "\n" ";" lines "${table}")
-foreach(line IN LISTS lines)
-    if(line MATCHES "^(\\.[A-Za-z_.]+) +([0-9]+) +[0-9]+")
-        set(section ${CMAKE_MATCH_1})
-        set(bytes ${CMAKE_MATCH_2})
-        if(section MATCHES "^\\.(isr_vector|text|ARM\\.exidx|init_array|data)$")
-            math(EXPR flash "${flash} + ${bytes}")
-            list(APPEND seen ${section})
-        endif()
-        if(section MATCHES "^\\.(data|bss)$")
-            math(EXPR ram "${ram} + ${bytes}")
-        endif()
-    endif()
-endforeach()
-if(NOT ".text" IN_LIST seen)
-    message(FATAL_ERROR "check_size: no .text section in ${ELF}:\n${table}")
+set(stack 0)
+if(sections MATCHES "\n[.]stack_reservation +([0-9]+)")
+    set(stack ${CMAKE_MATCH_1})
 endif()
+math(EXPR flash "${text} + ${data}")
+math(EXPR ram "${data} + ${bss} - ${stack}")
 message(STATUS "${ELF}: flash ${flash} B (budget ${MAX_FLASH}), static RAM ${ram} B "
                "(budget ${MAX_RAM})")
 if(flash GREATER MAX_FLASH OR ram GREATER MAX_RAM)

@@ -41,6 +41,8 @@ struct alignas(4) Error {
 
 /// The code no Error carries: Status<Error> is then one word (hal/result.hpp, StatusSentinel).
 inline constexpr auto NO_ERROR_CODE = static_cast<ErrorCode>(0xFF);
+static_assert(static_cast<unsigned>(ErrorCode::InvalidConfig) < 0xFFU,
+              "every ErrorCode (InvalidConfig is the last) must differ from NO_ERROR_CODE");
 
 } // namespace mpu6050
 
@@ -64,18 +66,18 @@ constexpr const char* to_string(ErrorCode c) {
     case ErrorCode::BusStuck: return "bus stuck after recovery";
     case ErrorCode::UnknownDevice: return "unknown WHO_AM_I";
     case ErrorCode::RejectedDevice: return "WHO_AM_I not accepted";
-    case ErrorCode::ResetTimeout: return "device reset did not complete";
-    case ErrorCode::ConfigMismatch: return "configuration read-back mismatch";
+    case ErrorCode::ResetTimeout: return "reset did not complete";
+    case ErrorCode::ConfigMismatch: return "register read back wrong";
     case ErrorCode::SilentReset: return "sensor reset itself";
     case ErrorCode::NotReady: return "not initialised";
-    case ErrorCode::NoData: return "no measurement in sample block";
+    case ErrorCode::NoData: return "sample block all 0x00/0xFF";
     case ErrorCode::NoNewSample: return "no new sample yet";
     case ErrorCode::Implausible: return "implausible sample";
     case ErrorCode::FifoOverflow: return "FIFO overflow";
     case ErrorCode::FifoMisaligned: return "FIFO misaligned";
     case ErrorCode::FifoImplausible: return "implausible FIFO packet";
     case ErrorCode::Unsupported: return "unsupported on this part";
-    case ErrorCode::Moving: return "device moved during calibration";
+    case ErrorCode::Moving: return "moved during calibration";
     case ErrorCode::InvalidConfig: return "invalid configuration";
     }
     return "unknown error";

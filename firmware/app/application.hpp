@@ -10,6 +10,7 @@
 
 #include "drivers/mpu6050/calibration.hpp"
 #include "drivers/mpu6050/mpu6050.hpp"
+#include "firmware/app/app_config.hpp"
 #include "firmware/app/command_parser.hpp"
 #include "firmware/app/filter_bank.hpp"
 #include "firmware/protocol/format.hpp"
@@ -20,66 +21,25 @@
 
 namespace app {
 
-struct AppSettings {
-    /// The driver configuration (RuntimeConfig; with FixedConfig its own template argument).
-    mpu6050::Config sensor{};
-    protocol::OutputMode mode = protocol::OutputMode::Binary;
-    std::uint32_t divider = 1;   ///< send every N-th sample
-    std::uint32_t baud = 115200; ///< the divider is raised until the output fits
-    protocol::TextOptions text{};
-    std::uint8_t bring_up_attempts = 4; ///< driver.init() calls, back-off 100 ms doubling to 5 s
-    bool announce = true;               ///< status lines (sensor found, errors) on the UART
-    bool calibrate_at_start = false;    ///< gyro calibration right after bring-up (float builds)
-};
-
-struct AppCounters {
-    std::uint32_t samples = 0;     ///< samples read and given to the filter
-    std::uint32_t read_errors = 0; ///< reads that yielded no sample (the driver says why)
-    std::uint32_t missed = 0;      ///< samples lost between reads, from the sample times
-    std::uint32_t outputs = 0;     ///< output frames or lines written
-    std::uint32_t commands = 0;    ///< command lines executed
-    std::uint32_t command_errors = 0;
-};
-
-/// The expected sample period from the configuration, integer microseconds (RM §4.2:
-/// rate = gyro output rate / (1 + SMPLRT_DIV)).
-constexpr std::uint32_t sample_period_us(const mpu6050::Config& c) {
-    const std::uint8_t dlpf = mpu6050::effective_dlpf(c);
-    return (1U + mpu6050::smplrt_div_for(c.sample_rate_hz, dlpf)) *
-           (1'000'000U / mpu6050::gyro_output_rate_hz(dlpf));
-}
-
-/// Samples lost between two reads `dt_us` apart: none up to 1.5 periods, then the rounded
-/// number of periods minus the one that arrived. Rounded from the quotient and remainder, so
-/// a gap near 2^32 us (the clamp of step()) does not wrap (dt + period / 2 would).
-constexpr std::uint32_t missed_between(std::uint32_t dt_us, std::uint32_t period_us) {
-    if (period_us == 0U || dt_us <= period_us + period_us / 2U) {
-        return 0;
+/// A reply put together from text and numbers, sent as one message (text beyond the
+/// buffer is dropped; the encoders bound it again).
+struct Reply {
+    char text[96];
+    std::size_t n = 0;
+    Reply& operator<<(const char* s) {
+        for (; *s != '\0' && n < sizeof text; ++s) {
+            text[n++] = *s;
+        }
+        return *this;
     }
-    const std::uint32_t whole = dt_us / period_us;
-    const std::uint32_t rest = dt_us % period_us;
-    return whole - 1U + (rest >= period_us - period_us / 2U ? 1U : 0U);
-}
-
-/// Where an Application keeps its settings (its last template parameter):
-///  - RuntimeConfig: the AppSettings given to the constructor, kept in the object (host replay,
-///    the QEMU replay image and the tests, whose settings come from a trace or a test);
-///  - FixedConfig<kSensor, kSettings>: compile-time constants (the boards). The driver gets
-///    mpu6050::FixedSettings<kSensor>, and every test of a setting folds: 1.1 KB less flash on
-///    the Cortex-M4F image (docs/performance.md). kSettings.sensor is not read (C++17 takes no
-///    subobject as a template argument, so the sensor configuration is an object of its own).
-/// Either way the output mode, which the `mode` command changes, is a member of the application.
-/// Both offer `settings` (read as config.settings) and the driver's settings type `Sensor`.
-struct RuntimeConfig {
-    static constexpr bool kFixed = false;
-    using Sensor = mpu6050::RuntimeSettings;
-    AppSettings settings;
-};
-
-template <const mpu6050::Config& S, const AppSettings& A> struct FixedConfig {
-    static constexpr bool kFixed = true;
-    using Sensor = mpu6050::FixedSettings<S>;
-    static constexpr const AppSettings& settings = A;
+    Reply& operator<<(std::uint32_t v) {
+        char digits[protocol::kMaxDecDigits];
+        const std::size_t k = protocol::format_u64(digits, v);
+        for (std::size_t i = 0; i < k && n < sizeof text; ++i) {
+            text[n++] = digits[i];
+        }
+        return *this;
+    }
 };
 
 template <class Bus, class Clock, class Uart, class Filters, class Config = RuntimeConfig>
@@ -324,19 +284,26 @@ class Application {
         // Each mode's encoder writes straight into a buffer of its own size (no copy).
         if (mode_ == protocol::OutputMode::Binary) {
             std::uint8_t frame[protocol::kSampleFrameSize];
-            uart_.write(frame, protocol::encode_sample_frame(sample, frame));
+            const std::size_t n = protocol::encode_sample_frame(sample, frame);
+            uart_.write(frame, n);
         } else {
-            // The angles of the quaternion this very line carries, in integers (every build).
-            protocol::EulerDeg euler{};
-            if (euler_enabled_) {
-                using namespace fusion::fixed;
-                const EulerAngles32 e =
-                    to_euler_q30(euler_sequence_, euler_convention_, sample.quat_q30);
-                euler = {degrees_q22(e.first), degrees_q22(e.second), degrees_q22(e.third)};
+            // The angles of the quaternion this very line carries, in integers (every build);
+            // "nan" for a quaternion that was not finite or not unit (kQuatOutOfRange).
+            protocol::EulerDeg euler{protocol::kEulerNone, protocol::kEulerNone,
+                                     protocol::kEulerNone};
+            if (euler_enabled_ && (sample.flags & protocol::status::kQuatOutOfRange) == 0U) {
+                const fusion::fixed::EulerAngles32 e = fusion::fixed::to_euler_q30(
+                    euler_sequence_, euler_convention_, sample.quat_q30);
+                if (e.valid) {
+                    euler = {fusion::fixed::degrees_q22(e.first),
+                             fusion::fixed::degrees_q22(e.second),
+                             fusion::fixed::degrees_q22(e.third)};
+                }
             }
             char line[protocol::kMaxTextLine];
-            write_text(line, protocol::encode_text_line(sample, settings().text,
-                                                        euler_enabled_ ? &euler : nullptr, line));
+            const std::size_t n = protocol::encode_text_line(
+                sample, settings().text, euler_enabled_ ? &euler : nullptr, line);
+            write_text(line, n);
         }
         ++counters_.outputs;
     }
@@ -345,35 +312,18 @@ class Application {
         uart_.write(reinterpret_cast<const std::uint8_t*>(text), n);
     }
 
-    /// A reply put together from text and numbers, sent as one message (text beyond the
-    /// buffer is dropped; the encoders bound it again).
-    struct Reply {
-        char text[96];
-        std::size_t n = 0;
-        Reply& operator<<(const char* s) {
-            for (; *s != '\0' && n < sizeof text; ++s) {
-                text[n++] = *s;
-            }
-            return *this;
-        }
-        Reply& operator<<(std::uint32_t v) {
-            if (n + protocol::kMaxDecDigits <= sizeof text) {
-                n += protocol::format_u64(text + n, v);
-            }
-            return *this;
-        }
-    };
-
     void send(const Reply& r) {
         if (!settings().announce) {
             return;
         }
         if (mode_ == protocol::OutputMode::Binary) {
             std::uint8_t frame[protocol::kMaxMessageFrameSize];
-            uart_.write(frame, protocol::encode_message_frame(r.text, r.n, frame));
+            const std::size_t n = protocol::encode_message_frame(r.text, r.n, frame);
+            uart_.write(frame, n);
         } else {
             char line[protocol::kMaxTextLine];
-            write_text(line, protocol::encode_text_message(r.text, r.n, line));
+            const std::size_t n = protocol::encode_text_message(r.text, r.n, line);
+            write_text(line, n);
         }
     }
 

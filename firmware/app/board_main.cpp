@@ -37,6 +37,7 @@ using Clock = hal::cortex_m::SysTickClock;
 constexpr mpu6050::Config kSensor{};
 constexpr app::AppSettings board_settings() {
     app::AppSettings s{};
+    s.sensor = kSensor; // FixedConfig checks that the two agree
     s.mode = protocol::OutputMode::Text;
     s.baud = board::kConsoleBaud;
     return s;

@@ -61,7 +61,7 @@ constexpr std::uint8_t protocol_flags(const fusion::filter::Flags& f) {
 class FloatFilters {
   public:
     static constexpr FilterChoice kDefault = FilterChoice::Robust;
-    static constexpr bool kFloat = true; ///< float maths allowed (calibration, Euler output)
+    static constexpr bool kFloat = true; ///< float maths allowed (gyro calibration, beta)
 
     /// False (and no change) for a filter this image does not carry.
     bool select(FilterChoice choice) {

@@ -81,6 +81,12 @@ if(FIRMWARE_BOARD STREQUAL "stm32f411_blackpill")
              COMMAND ${CMAKE_COMMAND} -DSIZE=${CMAKE_SIZE} -DELF=$<TARGET_FILE:imu-fw>
                      -DMAX_FLASH=16384 -DMAX_RAM=4096 -P ${FIRMWARE_TOOLS_DIR}/check_size.cmake)
     set_tests_properties(imu-fw.size_budget PROPERTIES LABELS "firmware;size")
+    # The check can fail: the same image against a 1-byte budget must be refused.
+    add_test(NAME tooling.size_budget_refuses_an_image_over_budget
+             COMMAND ${CMAKE_COMMAND} -DSIZE=${CMAKE_SIZE} -DELF=$<TARGET_FILE:imu-fw>
+                     -DMAX_FLASH=1 -DMAX_RAM=4096 -P ${FIRMWARE_TOOLS_DIR}/check_size.cmake)
+    set_tests_properties(tooling.size_budget_refuses_an_image_over_budget PROPERTIES
+                         WILL_FAIL TRUE LABELS "firmware;size")
 endif()
 
 if(board_qemu_machine)

@@ -5,8 +5,6 @@
 // protocol clamps to exactly +-1.0 (+-2^30): a receiver can rely on |q30| <= 2^30.
 #include <cstdint>
 
-#include "firmware/protocol/float_bits.hpp"
-
 namespace protocol {
 
 inline constexpr std::int32_t kQ30One = std::int32_t{1} << 30;
@@ -22,20 +20,17 @@ struct Q30Conversion {
 
 /// round(x * 2^30), ties away from zero, clamped to [-2^30, 2^30]; NaN -> 0.
 /// x * 2^30 is exact in float (a power-of-two scale), so the only rounding is the final one.
+/// Comparisons only: +-inf land in the clamps, and NaN, which compares false with everything,
+/// is what is left after them.
 constexpr Q30Conversion to_q30(float x) {
-    const FloatKind kind = decompose(x).kind;
-    if (kind == FloatKind::NaN) {
-        return {0, true};
-    }
-    if (kind == FloatKind::Infinite) {
-        return {x > 0.0f ? kQ30One : -kQ30One, true};
-    }
-    const bool out_of_range = x > 1.0f + kQ30RangeTolerance || x < -1.0f - kQ30RangeTolerance;
     if (x >= 1.0f) {
-        return {kQ30One, out_of_range};
+        return {kQ30One, x > 1.0f + kQ30RangeTolerance};
     }
     if (x <= -1.0f) {
-        return {-kQ30One, out_of_range};
+        return {-kQ30One, x < -1.0f - kQ30RangeTolerance};
+    }
+    if (!(x > -1.0f)) { // NaN
+        return {0, true};
     }
     const float scaled = x * 1073741824.0f; // 2^30
     // |scaled| < 2^30: the truncation fits int32, and scaled - truncated is exact (for

@@ -41,7 +41,8 @@ inline constexpr std::int32_t kMaxEulerDeg = 360 << kEulerDegBits;
 /// +-512 degrees (outside the int32 range of 2^-22 degree) kEulerNone as well. For hosts and
 /// tests: the firmware computes its angles in integers.
 constexpr std::int32_t euler_deg_fixed(double degrees) {
-    if (!(degrees > -512.0 && degrees < 512.0)) {
+    // The open bound keeps degrees * 2^22 + 0.5 below 2^31 (the cast would overflow at 512).
+    if (!(degrees > -511.9999 && degrees < 511.9999)) {
         return kEulerNone;
     }
     const double scaled = degrees * 4194304.0; // 2^22

@@ -49,6 +49,8 @@ constexpr std::array<std::int32_t, kCordicSteps> make_atan_table() {
     double x = 1.0;
     for (int i = 1; i < kCordicSteps; ++i) {
         x *= 0.5;
+        // x > 0: +0.5 and truncation round to nearest.
+        // NOLINTNEXTLINE(bugprone-incorrect-roundings)
         t[static_cast<std::size_t>(i)] = static_cast<std::int32_t>(atan_series(x) * unit + 0.5);
     }
     return t;
@@ -86,7 +88,7 @@ constexpr Polar cordic_vector(std::int32_t x, std::int32_t y) {
     for (int i = 0; i < kCordicSteps; ++i) { // all steps even at y = 0: the same K for all
         // Turn towards the axis: by -atan(2^-i) while y > 0, by +atan(2^-i) while y < 0. The
         // sign mask negates the steps for y < 0 without a branch: (v ^ m) - m is v or -v.
-        const std::int32_t m = y >> 31; // arithmetic shifts (floor)
+        const std::int32_t m = y < 0 ? -1 : 0; // shifts below: arithmetic (floor)
         const std::int32_t dx = ((y >> i) ^ m) - m;
         const std::int32_t dy = ((x >> i) ^ m) - m;
         const auto da =
@@ -103,17 +105,42 @@ constexpr Polar cordic_vector(std::int32_t x, std::int32_t y) {
 struct EulerAngles32 {
     std::int32_t first, second, third;
     bool gimbal_lock;
+    bool valid; ///< false (angles 0) when the input is not a unit quaternion (is_unit_q30)
 };
 
+/// |q| within 2 % of 1: the range to_euler_q30 takes. The bound keeps every CORDIC length
+/// below 2^31 (the third vector's, the largest: K^2 sqrt(2) |q| 2^29 = 2.10e9 at |q| = 1.02);
+/// a normalised float quaternion in Q30 is within 1e-6 of 1. False for a zero quaternion (what
+/// protocol::to_q30 makes of a NaN one).
+constexpr bool is_unit_q30(const std::int32_t (&q30)[4]) {
+    // In Q14 (the components over 2^16): four squares of at most 2^30 add up in 32 bits (only
+    // four components of -2^31 reach 2^32, which wraps to 0: not unit either), and the
+    // truncation (6e-5) is far inside the 2 % band.
+    std::uint32_t n2 = 0;
+    for (const std::int32_t c : q30) {
+        const std::int32_t c14 = c >> 16; // floor: the 6e-5 of it does not matter here
+        n2 += static_cast<std::uint32_t>(c14 * c14);
+    }
+    constexpr std::uint32_t lo = 257805412; // 0.98^2 * 2^28, rounded
+    constexpr std::uint32_t hi = 279280248; // 1.02^2 * 2^28, rounded
+    return n2 >= lo && n2 <= hi;
+}
+
 /// The Euler angles of the unit quaternion q30 = (w, x, y, z) / 2^30 for `seq` under
-/// `convention`; q and -q give the same angles.
+/// `convention`; q and -q give the same angles. Not a unit quaternion (is_unit_q30): `valid`
+/// false and the angles 0.
 constexpr EulerAngles32 to_euler_q30(EulerSequence seq, EulerConvention convention,
                                      const std::int32_t (&q30)[4]) {
+    if (!is_unit_q30(q30)) {
+        return {0, 0, 0, false, false};
+    }
     // Q29 components (one bit of headroom for the sums below: |a|..|d| <= 2^30, |(a, b)| and
-    // |(c, d)| <= sqrt(2) 2^29, the third vector's K times that); one sign of q.
+    // |(c, d)| <= sqrt(2) 2^29, the third vector's K times that); one sign of q. Negated before
+    // the halving (no overflow: |components| < 2^31 for a unit q), so q and -q give the same
+    // numbers.
     const std::int32_t sign_q = q30[0] < 0 ? -1 : 1;
-    const std::int32_t q[4] = {sign_q * (q30[0] >> 1), sign_q * (q30[1] >> 1),
-                               sign_q * (q30[2] >> 1), sign_q * (q30[3] >> 1)};
+    const std::int32_t q[4] = {(sign_q * q30[0]) >> 1, (sign_q * q30[1]) >> 1,
+                               (sign_q * q30[2]) >> 1, (sign_q * q30[3]) >> 1};
     const fusion::detail::EulerIndices ix = fusion::detail::euler_indices(seq, convention);
     const bool extrinsic = ix.extrinsic;
     const bool proper = ix.proper;
@@ -159,7 +186,8 @@ constexpr EulerAngles32 to_euler_q30(EulerSequence seq, EulerConvention conventi
     const auto s2 = static_cast<std::int32_t>(theta2);
     const auto s3 = static_cast<std::int32_t>(t3);
     const bool lock = at_zero || at_pi;
-    return extrinsic ? EulerAngles32{s1, s2, s3, lock} : EulerAngles32{s3, s2, s1, lock};
+    return extrinsic ? EulerAngles32{s1, s2, s3, lock, true}
+                     : EulerAngles32{s3, s2, s1, lock, true};
 }
 
 /// Fraction bits of degrees_q22(): degrees = value / 2^22 (2.4e-7 degree).

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -201,6 +202,49 @@ TEST(Application, StatusAndDividerRepliesNameTheFilterTheCountersAndTheDivider) 
     // div 2: 71-byte lines at 200 Hz need 142,000 baud, more than 115200 carries.
     EXPECT_EQ(rig.uart.bytes, "# status: filter robust samples 8 errors 0 missed 2 div 2\r\n"
                               "# ok: divider 12\r\n");
+}
+
+/// The float bank with a quaternion that is not finite (what a filter fault would give).
+struct NanFilters : app::FloatFilters {
+    [[nodiscard]] protocol::Sample output(std::uint32_t sequence, std::uint32_t time_us,
+                                          std::uint8_t flags) const {
+        const float nan = std::numeric_limits<float>::quiet_NaN();
+        return protocol::make_sample(sequence, time_us, nan, 0.0f, 0.0f, 1.0f, flags);
+    }
+};
+
+TEST(Application, EulerColumnsOfAQuaternionThatIsNotFiniteAreNan) {
+    app::AppSettings settings;
+    settings.mode = protocol::OutputMode::Text;
+    settings.baud = 921600; // every sample goes out (divider 1)
+    SimClock clock;
+    Mpu6050Model model{clock};
+    Bus bus{model};
+    StringSink uart;
+    app::Application<Bus, SimClock, StringSink, NanFilters> application{bus, clock, uart, settings};
+    ASSERT_TRUE(application.bring_up().ok());
+    StringSource rx{"euler ZYX\n"};
+    application.poll_commands(rx);
+    uart.bytes.clear();
+    clock.advance_us(application.period_us());
+    ASSERT_TRUE(application.step().ok());
+    // (NaN, 0, 0, 1) goes out as (0, 0, 0, 1) with kQuatOutOfRange: the angles of that
+    // stand-in would be plausible numbers, so they are written nan.
+    ASSERT_EQ(application.divider(), 1U);
+    const std::string tail = ",0.0000000,0.0000000,0.0000000,1.0000000,nan,nan,nan," +
+                             std::to_string(protocol::status::kQuatOutOfRange) + "\r\n";
+    ASSERT_GE(uart.bytes.size(), tail.size());
+    EXPECT_EQ(uart.bytes.substr(uart.bytes.size() - tail.size()), tail) << uart.bytes;
+    EXPECT_EQ(uart.bytes.rfind("0,", 0), 0U) << uart.bytes; // sequence 0
+}
+
+TEST(Reply, NumbersThatDoNotFitAreCutDigitByDigitLikeText) {
+    app::Reply r;
+    r << std::string(90, 'x').c_str() << 1234567890U;
+    EXPECT_EQ(std::string(r.text, r.n), std::string(90, 'x') + "123456");
+    app::Reply s;
+    s << "samples " << 4294967295U << " div " << 7U;
+    EXPECT_EQ(std::string(s.text, s.n), "samples 4294967295 div 7");
 }
 
 TEST(Application, ReportsTheSensorOnTheUartAfterBringUp) {

@@ -114,6 +114,67 @@ TEST(EulerFixed, MatchesDoubleToEulerForRandomRotations) {
     std::printf("worst angle error away from gimbal lock: %.3g rad\n", worst);
 }
 
+TEST(EulerFixed, QAndMinusQGiveTheSameAngles) {
+    Rng rng;
+    for (const Case& c : all_cases()) {
+        for (int n = 0; n < 500; ++n) {
+            std::int32_t q[4];
+            to_q30(rng.rotation(), q);
+            const std::int32_t minus[4] = {-q[0], -q[1], -q[2], -q[3]};
+            const fx::EulerAngles32 a = fx::to_euler_q30(c.seq, c.convention, q);
+            const fx::EulerAngles32 b = fx::to_euler_q30(c.seq, c.convention, minus);
+            ASSERT_EQ(a.first, b.first) << fusion::euler_sequence_name(c.seq);
+            ASSERT_EQ(a.second, b.second);
+            ASSERT_EQ(a.third, b.third);
+        }
+    }
+}
+
+/// Between the 1e-4 rad threshold and 1e-3 rad from the singularity (where the random test does
+/// not look): no gimbal lock reported, and the angles rebuild the rotation.
+TEST(EulerFixed, JustOutsideGimbalLockTheAnglesStillRebuildTheRotation) {
+    Rng rng;
+    for (const Case& c : all_cases()) {
+        const bool proper = fusion::is_proper_euler(c.seq);
+        for (const double d : {2e-4, 5e-4, 9e-4}) {
+            for (const double second : proper ? std::vector<double>{d, kPi - d}
+                                              : std::vector<double>{kPi / 2 - d, d - kPi / 2}) {
+                const fusion::EulerAngles<double> in{rng.uniform(-3.0, 3.0), second,
+                                                     rng.uniform(-3.0, 3.0)};
+                std::int32_t q[4];
+                to_q30(fusion::from_euler(c.seq, c.convention, in), q);
+                const fx::EulerAngles32 e = fx::to_euler_q30(c.seq, c.convention, q);
+                EXPECT_FALSE(e.gimbal_lock) << fusion::euler_sequence_name(c.seq) << " " << d;
+                const fusion::EulerAngles<double> out{rad(e.first), rad(e.second), rad(e.third)};
+                const Quaterniond back = fusion::from_euler(c.seq, c.convention, out);
+                EXPECT_LT(maths_test::orientation_diff(back, from_q30(q)), 1e-6)
+                    << fusion::euler_sequence_name(c.seq) << " " << d;
+            }
+        }
+    }
+}
+
+TEST(EulerFixed, RefusesWhatIsNotAUnitQuaternion) {
+    constexpr std::int32_t one = 1 << 30;
+    const std::int32_t zero[4] = {0, 0, 0, 0};       // protocol::to_q30 of a NaN quaternion
+    const std::int32_t long_q[4] = {one, one, 0, 0}; // |q| = 1.41
+    const std::int32_t short_q[4] = {one / 2, 0, one / 2, 0}; // |q| = 0.71
+    const std::int32_t extreme[4] = {INT32_MIN, INT32_MIN, INT32_MIN, INT32_MIN};
+    const std::int32_t near[4] = {static_cast<std::int32_t>(1.015 * one), 0, 0, 0}; // inside 2 %
+    EXPECT_FALSE(fx::is_unit_q30(zero));
+    EXPECT_FALSE(fx::is_unit_q30(long_q));
+    EXPECT_FALSE(fx::is_unit_q30(short_q));
+    EXPECT_FALSE(fx::is_unit_q30(extreme));
+    EXPECT_TRUE(fx::is_unit_q30(near));
+    for (const auto* q : {&zero, &long_q, &short_q, &extreme}) {
+        const fx::EulerAngles32 e =
+            fx::to_euler_q30(EulerSequence::ZYX, EulerConvention::intrinsic, *q);
+        EXPECT_FALSE(e.valid);
+        EXPECT_EQ(e.first, 0);
+    }
+    EXPECT_TRUE(fx::to_euler_q30(EulerSequence::ZYX, EulerConvention::intrinsic, near).valid);
+}
+
 TEST(EulerFixed, AtGimbalLockFollowsTheRuleAndRebuildsTheRotation) {
     Rng rng;
     for (const Case& c : all_cases()) {
