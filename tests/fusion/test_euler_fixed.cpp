@@ -114,6 +114,22 @@ TEST(EulerFixed, MatchesDoubleToEulerForRandomRotations) {
     std::printf("worst angle error away from gimbal lock: %.3g rad\n", worst);
 }
 
+/// A rotation with the given second angle and random first and third ones, in Q30, its integer
+/// angles, and how far the rotation those angles rebuild is from it.
+struct RoundTrip {
+    fx::EulerAngles32 e;
+    double rebuild_error;
+};
+RoundTrip round_trip(Rng& rng, const Case& c, double second) {
+    const fusion::EulerAngles<double> in{rng.uniform(-3.0, 3.0), second, rng.uniform(-3.0, 3.0)};
+    std::int32_t q[4];
+    to_q30(fusion::from_euler(c.seq, c.convention, in), q);
+    const fx::EulerAngles32 e = fx::to_euler_q30(c.seq, c.convention, q);
+    const fusion::EulerAngles<double> out{rad(e.first), rad(e.second), rad(e.third)};
+    const Quaterniond back = fusion::from_euler(c.seq, c.convention, out);
+    return {e, maths_test::orientation_diff(back, from_q30(q))};
+}
+
 TEST(EulerFixed, QAndMinusQGiveTheSameAngles) {
     Rng rng;
     for (const Case& c : all_cases()) {
@@ -139,16 +155,9 @@ TEST(EulerFixed, JustOutsideGimbalLockTheAnglesStillRebuildTheRotation) {
         for (const double d : {2e-4, 5e-4, 9e-4}) {
             for (const double second : proper ? std::vector<double>{d, kPi - d}
                                               : std::vector<double>{kPi / 2 - d, d - kPi / 2}) {
-                const fusion::EulerAngles<double> in{rng.uniform(-3.0, 3.0), second,
-                                                     rng.uniform(-3.0, 3.0)};
-                std::int32_t q[4];
-                to_q30(fusion::from_euler(c.seq, c.convention, in), q);
-                const fx::EulerAngles32 e = fx::to_euler_q30(c.seq, c.convention, q);
-                EXPECT_FALSE(e.gimbal_lock) << fusion::euler_sequence_name(c.seq) << " " << d;
-                const fusion::EulerAngles<double> out{rad(e.first), rad(e.second), rad(e.third)};
-                const Quaterniond back = fusion::from_euler(c.seq, c.convention, out);
-                EXPECT_LT(maths_test::orientation_diff(back, from_q30(q)), 1e-6)
-                    << fusion::euler_sequence_name(c.seq) << " " << d;
+                const RoundTrip r = round_trip(rng, c, second);
+                EXPECT_FALSE(r.e.gimbal_lock) << fusion::euler_sequence_name(c.seq) << " " << d;
+                EXPECT_LT(r.rebuild_error, 1e-6) << fusion::euler_sequence_name(c.seq) << " " << d;
             }
         }
     }
@@ -182,16 +191,10 @@ TEST(EulerFixed, AtGimbalLockFollowsTheRuleAndRebuildsTheRotation) {
         for (const double second :
              proper ? std::vector<double>{0.0, kPi} : std::vector<double>{kPi / 2, -kPi / 2}) {
             for (int n = 0; n < 50; ++n) {
-                const fusion::EulerAngles<double> in{rng.uniform(-3.0, 3.0), second,
-                                                     rng.uniform(-3.0, 3.0)};
-                std::int32_t q[4];
-                to_q30(fusion::from_euler(c.seq, c.convention, in), q);
-                const fx::EulerAngles32 e = fx::to_euler_q30(c.seq, c.convention, q);
-                EXPECT_TRUE(e.gimbal_lock) << fusion::euler_sequence_name(c.seq);
-                EXPECT_EQ(e.third, 0) << fusion::euler_sequence_name(c.seq);
-                const fusion::EulerAngles<double> out{rad(e.first), rad(e.second), rad(e.third)};
-                const Quaterniond back = fusion::from_euler(c.seq, c.convention, out);
-                EXPECT_LT(maths_test::orientation_diff(back, from_q30(q)), 2e-6)
+                const RoundTrip r = round_trip(rng, c, second);
+                EXPECT_TRUE(r.e.gimbal_lock) << fusion::euler_sequence_name(c.seq);
+                EXPECT_EQ(r.e.third, 0) << fusion::euler_sequence_name(c.seq);
+                EXPECT_LT(r.rebuild_error, 2e-6)
                     << fusion::euler_sequence_name(c.seq) << " second " << second;
             }
         }
