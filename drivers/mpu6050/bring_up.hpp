@@ -5,9 +5,8 @@
 //   Reset      PWR_MGMT_1 = DEVICE_RESET
 //   WaitReset  wait 100 ms, then poll PWR_MGMT_1 every 10 ms until it reads 0x40 (limit 1 s)
 //   PathReset  SIGNAL_PATH_RESET = GYRO|ACCEL|TEMP, wait 100 ms
-//   Wake       PWR_MGMT_1 = PLL X gyro (awake), wait 10 ms
-//   Power2     PWR_MGMT_2 = 0 (all axes on)
-//   Configure  CONFIG, SMPLRT_DIV, GYRO_CONFIG, ACCEL_CONFIG, INT_PIN_CFG, INT_ENABLE
+//   Configure  PWR_MGMT_1 = PLL X gyro (awake), wait 10 ms; PWR_MGMT_2 = 0 (all axes on);
+//              CONFIG, SMPLRT_DIV, GYRO_CONFIG, ACCEL_CONFIG, INT_PIN_CFG, INT_ENABLE
 //   Offsets    stored gyro user offsets (only after the reset)
 //   Fifo       USER_CTRL FIFO off, FIFO_EN = 0, FIFO_RESET, FIFO_EN = sources, USER_CTRL FIFO on
 //   Verify     every table entry (and stored offsets) read back and compared
@@ -25,8 +24,6 @@ enum class BringUpState : std::uint8_t {
     Reset,
     WaitReset,
     PathReset,
-    Wake,
-    Power2,
     Configure,
     Offsets,
     Fifo,

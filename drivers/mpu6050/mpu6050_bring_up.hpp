@@ -51,26 +51,19 @@ BringUpStep Mpu6050<Bus, Clock, Settings>::step() {
         if (const Status s = io_.write(Reg::SIGNAL_PATH_RESET, all); !s.ok()) {
             return failed(s);
         }
-        return pending(BringUpState::Wake, timing().path_reset_wait_us);
+        index_ = TABLE_PWR_MGMT_1;
+        return pending(BringUpState::Configure, timing().path_reset_wait_us);
     }
-    case BringUpState::Wake:
-        if (const Status s = io_.write(Reg::PWR_MGMT_1, table()[TABLE_PWR_MGMT_1].set); !s.ok()) {
-            return failed(s);
-        }
-        return pending(BringUpState::Power2, timing().wake_wait_us);
-    case BringUpState::Power2:
-        if (const Status s = io_.write(Reg::PWR_MGMT_2, table()[TABLE_PWR_MGMT_2].set); !s.ok()) {
-            return failed(s);
-        }
-        index_ = TABLE_FIRST_CONFIG;
-        return pending(BringUpState::Configure, 0);
     case BringUpState::Configure: {
+        // Table entries 0..TABLE_LAST_CONFIG in order: PWR_MGMT_1 (awake, then the wake wait),
+        // PWR_MGMT_2, then CONFIG .. INT_ENABLE.
         const RegisterSetting& e = table()[index_];
         if (const Status s = io_.write(e.reg, e.set); !s.ok()) {
             return failed(s);
         }
+        const std::uint32_t wait = index_ == TABLE_PWR_MGMT_1 ? timing().wake_wait_us : 0;
         if (++index_ <= TABLE_LAST_CONFIG) {
-            return pending(BringUpState::Configure, 0);
+            return pending(BringUpState::Configure, wait);
         }
         index_ = 0;
         return pending(have_offsets_ ? BringUpState::Offsets : BringUpState::Fifo, 0);
