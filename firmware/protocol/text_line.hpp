@@ -37,9 +37,9 @@ struct EulerDeg {
 /// the bound keeps the line length bounded.
 inline constexpr std::int32_t kMaxEulerDeg = 360 << kEulerDegBits;
 
-/// Degrees as the fixed point of EulerDeg, rounded to nearest; NaN -> kEulerNone, and beyond
-/// +-512 degrees (outside the int32 range of 2^-22 degree) kEulerNone as well. For hosts and
-/// tests: the firmware computes its angles in integers.
+/// Degrees as the fixed point of EulerDeg, rounded to nearest; NaN -> kEulerNone, and from
+/// +-511.9999 degrees on (the edge of the int32 range of 2^-22 degree) kEulerNone as well. For
+/// hosts and tests: the firmware computes its angles in integers.
 constexpr std::int32_t euler_deg_fixed(double degrees) {
     // The open bound keeps degrees * 2^22 + 0.5 below 2^31 (the cast would overflow at 512).
     if (!(degrees > -511.9999 && degrees < 511.9999)) {

@@ -82,7 +82,7 @@ struct RobustSettings {
 /// What a filter object can change at run time: every setting (configure(), the default), or only
 /// the gain (set_beta(); every other coefficient is the default's, a compile-time constant, so the
 /// parts the defaults switch off fold away and the update is shorter: the application's filter
-/// bank, 0.6 KB less flash on the Cortex-M4F image). Both give the same results for the same
+/// bank, 0.47 KB less flash on the Cortex-M4F image). Both give the same results for the same
 /// settings.
 enum class Tunable : std::uint8_t { all, beta };
 

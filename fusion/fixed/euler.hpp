@@ -23,9 +23,13 @@ namespace fusion::fixed {
 /// Binary angles: 2^32 units per turn, as int32 in [-pi, pi).
 inline constexpr std::uint32_t kAngleHalfTurn = 0x80000000U;  ///< pi
 inline constexpr std::int32_t kAngleQuarterTurn = 0x40000000; ///< pi / 2
-/// Gimbal-lock threshold: 1e-4 rad, fusion::gimbal_lock_threshold<float>() (the split of the
-/// first and third angle is uncertain by ~1e-3 rad there, as in float): 1e-4 * 2^31 / pi.
-inline constexpr std::int32_t kGimbalLockAngle = 68356;
+/// Binary angle units per radian, 2^31 / pi.
+inline constexpr double kUnitsPerRad = 2147483648.0 / fusion::pi_v<double>;
+/// Gimbal-lock threshold: fusion::gimbal_lock_threshold<float>(), 1e-4 rad (the split of the
+/// first and third angle is uncertain by ~1e-3 rad there, as in float), truncated to units.
+inline constexpr auto kGimbalLockAngle = static_cast<std::int32_t>(
+    static_cast<double>(fusion::gimbal_lock_threshold<float>()) * kUnitsPerRad);
+static_assert(kGimbalLockAngle == 68356);
 
 inline constexpr int kCordicSteps = 30;
 
@@ -44,14 +48,14 @@ constexpr double atan_series(double x) {
 
 constexpr std::array<std::int32_t, kCordicSteps> make_atan_table() {
     std::array<std::int32_t, kCordicSteps> t{};
-    constexpr double unit = 683565275.57643159; // 2^31 / pi: binary angle units per radian
-    t[0] = 0x20000000;                          // atan(1) = pi / 4, exactly 2^29
+    t[0] = 0x20000000; // atan(1) = pi / 4, exactly 2^29
     double x = 1.0;
     for (int i = 1; i < kCordicSteps; ++i) {
         x *= 0.5;
-        // x > 0: +0.5 and truncation round to nearest.
+        const double units = atan_series(x) * kUnitsPerRad;
+        // units > 0: +0.5 and truncation round to nearest.
         // NOLINTNEXTLINE(bugprone-incorrect-roundings)
-        t[static_cast<std::size_t>(i)] = static_cast<std::int32_t>(atan_series(x) * unit + 0.5);
+        t[static_cast<std::size_t>(i)] = static_cast<std::int32_t>(units + 0.5);
     }
     return t;
 }
