@@ -1,16 +1,38 @@
 cmake_minimum_required(VERSION 3.25)
-project(mpu6050_attitude VERSION 0.1.0 DESCRIPTION "MPU-6050 attitude estimation firmware"
-        LANGUAGES C CXX ASM)
+
+# The version comes from the newest release tag (vMAJOR.MINOR.PATCH) of a git work tree; a source
+# tree without git or without a tag is this fallback.
+set(mpu6050_attitude_fallback_version 0.1.0)
+include(${CMAKE_CURRENT_LIST_DIR}/toolchain/modules/GitVersion.cmake)
+git_release_version(mpu6050_attitude_version ${CMAKE_CURRENT_LIST_DIR}
+                    ${mpu6050_attitude_fallback_version})
+
+project(mpu6050_attitude VERSION ${mpu6050_attitude_version}
+        DESCRIPTION "MPU-6050 attitude estimation firmware" LANGUAGES C CXX ASM)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
+# What is built besides the libraries. As the top-level project: everything. From
+# add_subdirectory or FetchContent: the libraries only (fusion, driver, protocol, HAL interfaces).
+option(MPU6050_ATTITUDE_BUILD_TOOLS "Build imu-sim and the host HALs (host builds)"
+       ${PROJECT_IS_TOP_LEVEL})
+option(MPU6050_ATTITUDE_BUILD_TESTS "Build the host tests (needs the tools)" ${PROJECT_IS_TOP_LEVEL})
+option(MPU6050_ATTITUDE_BUILD_FIRMWARE "Build the board images (cross builds with FIRMWARE_BOARD)"
+       ${PROJECT_IS_TOP_LEVEL})
+option(MPU6050_ATTITUDE_INSTALL "Generate the install and package rules" ${PROJECT_IS_TOP_LEVEL})
+if(MPU6050_ATTITUDE_BUILD_TESTS AND NOT MPU6050_ATTITUDE_BUILD_TOOLS AND NOT CMAKE_CROSSCOMPILING)
+    message(FATAL_ERROR "MPU6050_ATTITUDE_BUILD_TESTS needs MPU6050_ATTITUDE_BUILD_TOOLS")
+endif()
+
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/toolchain/modules)
 include(ProjectOptions)
 
-enable_testing()
+if(PROJECT_IS_TOP_LEVEL)
+    enable_testing()
+endif()
 
 # Firmware-linked layers: build the same on host and target.
 add_subdirectory(fusion)
@@ -19,7 +41,13 @@ add_subdirectory(drivers)
 
 # Board images when cross-compiling; on the host, the host-testable parts and the host app.
 add_subdirectory(firmware)
-if(NOT CMAKE_CROSSCOMPILING)
+if(NOT CMAKE_CROSSCOMPILING AND MPU6050_ATTITUDE_BUILD_TOOLS)
     add_subdirectory(host_sim)
+endif()
+if(NOT CMAKE_CROSSCOMPILING AND MPU6050_ATTITUDE_BUILD_TESTS)
     add_subdirectory(tests)
+endif()
+
+if(MPU6050_ATTITUDE_INSTALL)
+    include(Package)
 endif()

@@ -9,7 +9,7 @@ function(project_add_gtest name)
     cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
     add_executable(${name} ${ARG_SOURCES})
     target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gmock GTest::gtest_main
-                                          project_warnings)
+                                          mpu6050_attitude_warnings)
     target_compile_definitions(${name} PRIVATE
         TEST_DATA_DIR="${TEST_DATA_DIR}")
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES LABELS "unit;${name}")

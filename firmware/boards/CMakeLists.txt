@@ -57,7 +57,7 @@ add_library(board_support OBJECT ${board_sources})
 # memcpy/memset as real code, not LTO bytecode: calls to them appear only during code
 # generation, after link-time optimisation would have discarded their unreferenced definitions.
 set_source_files_properties(common/mem.cpp PROPERTIES COMPILE_OPTIONS -fno-lto)
-target_link_libraries(board_support PUBLIC hal hal_cortex_m ${board_hal} PRIVATE project_warnings)
+target_link_libraries(board_support PUBLIC mpu6050_attitude::hal hal_cortex_m ${board_hal} PRIVATE mpu6050_attitude_warnings)
 target_include_directories(board_support PUBLIC ${PROJECT_SOURCE_DIR})
 
 set(board_linker_script ${CMAKE_CURRENT_SOURCE_DIR}/${FIRMWARE_BOARD}/${board_ld})

@@ -1,9 +1,9 @@
 # hal/host: the host implementations of the HAL interfaces (simulated clock, strict-replay,
 # recorder and fault-injecting I2C buses). Host builds only. The chip models live beside their
 # drivers (drivers/mpu6050/sim).
-if(NOT CMAKE_CROSSCOMPILING)
+if(NOT CMAKE_CROSSCOMPILING AND MPU6050_ATTITUDE_BUILD_TOOLS)
     file(GLOB hal_host_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
     add_library(hal_host STATIC ${hal_host_sources})
     target_include_directories(hal_host PUBLIC ${PROJECT_SOURCE_DIR})
-    target_link_libraries(hal_host PUBLIC hal PRIVATE project_warnings)
+    target_link_libraries(hal_host PUBLIC mpu6050_attitude::hal PRIVATE mpu6050_attitude_warnings)
 endif()

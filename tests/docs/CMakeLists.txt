@@ -29,7 +29,7 @@ endif()
 include(${snippet_dir}/snippets.cmake)
 
 # What a snippet may use: everything a host program of this project can link.
-set(doc_snippet_libs imu_sim_lib hal_host firmware_app fusion mpu6050 project_warnings)
+set(doc_snippet_libs imu_sim_lib hal_host firmware_app mpu6050_attitude::fusion mpu6050_attitude::driver mpu6050_attitude_warnings)
 
 set(doc_snippet_targets "")
 if(DOC_SNIPPET_LIBRARY)

@@ -4,5 +4,5 @@ file(GLOB driver_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cp
                                                 ${CMAKE_CURRENT_SOURCE_DIR}/sim/*.cpp)
 if(driver_test_sources)
     project_add_gtest(driver_tests SOURCES ${driver_test_sources}
-                      LIBS imu_sim_lib mpu6050 mpu6050_sim)
+                      LIBS imu_sim_lib mpu6050_attitude::driver mpu6050_sim)
 endif()

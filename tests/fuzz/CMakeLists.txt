@@ -27,7 +27,7 @@ if(FUZZ AND CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
         target_include_directories(fuzz_${h} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
         target_compile_options(fuzz_${h} PRIVATE -fsanitize=fuzzer)
         target_link_options(fuzz_${h} PRIVATE -fsanitize=fuzzer)
-        target_link_libraries(fuzz_${h} PRIVATE imu_sim_lib project_warnings)
+        target_link_libraries(fuzz_${h} PRIVATE imu_sim_lib mpu6050_attitude_warnings)
         add_test(NAME fuzz.${h}
                  COMMAND ${CMAKE_COMMAND} -DHARNESS=$<TARGET_FILE:fuzz_${h}>
                          -DCORPUS=${CMAKE_CURRENT_SOURCE_DIR}/corpus/${h}

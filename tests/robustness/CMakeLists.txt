@@ -4,7 +4,7 @@
 #   ROBUSTNESS_MINUTES=120 build/<dir>/tests/robustness/robustness_tests   (2 h per run)
 add_executable(robustness_tests rig.cpp test_long_replay.cpp)
 target_link_libraries(robustness_tests PRIVATE imu_sim_lib GTest::gtest GTest::gtest_main
-                                               project_warnings)
+                                               mpu6050_attitude_warnings)
 if(SANITIZE)
     target_compile_definitions(robustness_tests PRIVATE ROBUSTNESS_SANITIZED)
 endif()
@@ -17,7 +17,7 @@ find_package(nlohmann_json 3 REQUIRED) # to check that eval --json is valid JSON
 add_executable(cli_robustness_tests cli_runner.cpp test_cli_hostile.cpp)
 target_link_libraries(cli_robustness_tests PRIVATE firmware_app nlohmann_json::nlohmann_json
                                                    GTest::gtest GTest::gtest_main
-                                                   project_warnings)
+                                                   mpu6050_attitude_warnings)
 target_include_directories(cli_robustness_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(cli_robustness_tests PRIVATE IMU_SIM="$<TARGET_FILE:imu-sim>"
                                                         TEST_DATA_DIR="${TEST_DATA_DIR}"

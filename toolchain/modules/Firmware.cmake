@@ -11,7 +11,7 @@ set(FIRMWARE_MAX_RAM 8192 CACHE STRING "Static RAM budget of every firmware imag
 function(add_firmware_image name)
     cmake_parse_arguments(ARG "NO_SOFT_FLOAT;NO_SOFT_DOUBLE" "LINKER_SCRIPT" "SOURCES;LIBS" ${ARGN})
     add_executable(${name} ${ARG_SOURCES})
-    target_link_libraries(${name} PRIVATE ${ARG_LIBS} project_warnings)
+    target_link_libraries(${name} PRIVATE ${ARG_LIBS} mpu6050_attitude_warnings)
     get_filename_component(script_dir ${ARG_LINKER_SCRIPT} DIRECTORY)
     target_link_options(${name} PRIVATE
         -T${ARG_LINKER_SCRIPT} -L${script_dir} -L${FIRMWARE_LINKER_COMMON_DIR}

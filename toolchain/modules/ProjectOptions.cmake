@@ -2,8 +2,8 @@
 include_guard(GLOBAL)
 
 # The project's own warning set, applied with -Werror to the project's own targets only.
-add_library(project_warnings INTERFACE)
-target_compile_options(project_warnings INTERFACE
+add_library(mpu6050_attitude_warnings INTERFACE)
+target_compile_options(mpu6050_attitude_warnings INTERFACE
     -Wall -Wextra -Wpedantic -Werror -Wconversion -Wsign-conversion -Wshadow -Wcast-align
     $<$<COMPILE_LANGUAGE:CXX>:-Wold-style-cast> -Wfloat-equal -Wundef -Wdouble-promotion)
 
@@ -23,4 +23,4 @@ endif()
 # The recordings and golden files the tests read, kept in the repository with their provenance
 # (tests/data/*/README.md); tests take the path from here, never a
 # path climbing out of their own folder.
-set(TEST_DATA_DIR "${CMAKE_SOURCE_DIR}/tests/data")
+set(TEST_DATA_DIR "${PROJECT_SOURCE_DIR}/tests/data")
