@@ -30,3 +30,29 @@ endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/robustness/CMakeLists.txt)
     add_subdirectory(robustness)
 endif()
+
+# The library used from another project (tests/consumer is that project, not part of this
+# build): installed and found with find_package, and through add_subdirectory, on the host (run)
+# and for the Cortex-M4F (built). In the plain Debug host build only: they configure and build
+# their own trees, the same in every preset.
+if(NOT SANITIZE AND NOT BUILD_BENCHMARKS AND NOT FUZZ)
+    find_program(ARM_NONE_EABI_GXX arm-none-eabi-g++)
+    foreach(consume package subdirectory)
+        foreach(target host cortex_m4f)
+            set(name consumer.${consume}.${target})
+            set(toolchain "")
+            if(target STREQUAL "cortex_m4f")
+                if(NOT ARM_NONE_EABI_GXX)
+                    continue()
+                endif()
+                set(toolchain ${PROJECT_SOURCE_DIR}/toolchain/cortex-m4f.cmake)
+            endif()
+            add_test(NAME ${name}
+                     COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                             -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer/${consume}_${target}
+                             -DCONSUME=${consume} -DTOOLCHAIN=${toolchain}
+                             -P ${PROJECT_SOURCE_DIR}/tests/consumer/run_consumer.cmake)
+            set_tests_properties(${name} PROPERTIES LABELS "consumer" TIMEOUT 300)
+        endforeach()
+    endforeach()
+endif()

@@ -34,7 +34,9 @@ set(doc_snippet_libs imu_sim_lib hal_host firmware_app mpu6050_attitude::fusion 
 set(doc_snippet_targets "")
 if(DOC_SNIPPET_LIBRARY)
     add_library(doc_snippets OBJECT ${DOC_SNIPPET_LIBRARY})
-    target_include_directories(doc_snippets PRIVATE ${PROJECT_SOURCE_DIR})
+    # tests/consumer: the platform.h and attitude.hpp of the README's library example.
+    target_include_directories(doc_snippets PRIVATE ${PROJECT_SOURCE_DIR}
+                                                   ${PROJECT_SOURCE_DIR}/tests/consumer)
     target_link_libraries(doc_snippets PRIVATE ${doc_snippet_libs})
     list(APPEND doc_snippet_targets doc_snippets)
 endif()
