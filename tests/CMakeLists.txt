@@ -32,12 +32,12 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/robustness/CMakeLists.txt)
 endif()
 
 # The library used from another project (tests/consumer is that project, not part of this
-# build): installed and found with find_package, and through add_subdirectory, on the host (run)
-# and for the Cortex-M4F (built). In the plain Debug host build only: they configure and build
+# build): installed and found with find_package, through add_subdirectory and through
+# FetchContent, on the host (run) and for the Cortex-M4F (built). In the plain Debug host build only: they configure and build
 # their own trees, the same in every preset.
 if(NOT SANITIZE AND NOT BUILD_BENCHMARKS AND NOT FUZZ)
     find_program(ARM_NONE_EABI_GXX arm-none-eabi-g++)
-    foreach(consume package subdirectory)
+    foreach(consume package subdirectory fetchcontent)
         foreach(target host cortex_m4f)
             set(name consumer.${consume}.${target})
             set(toolchain "")
@@ -52,7 +52,13 @@ if(NOT SANITIZE AND NOT BUILD_BENCHMARKS AND NOT FUZZ)
                              -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer/${consume}_${target}
                              -DCONSUME=${consume} -DTOOLCHAIN=${toolchain}
                              -P ${PROJECT_SOURCE_DIR}/tests/consumer/run_consumer.cmake)
-            set_tests_properties(${name} PROPERTIES LABELS "consumer" TIMEOUT 300)
+            set_tests_properties(${name} PROPERTIES LABELS "consumer" TIMEOUT 300
+                                 SKIP_REGULAR_EXPRESSION "SKIPPED:")
         endforeach()
     endforeach()
+    add_test(NAME consumer.version_from_git_tag
+             COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer/version
+                     -P ${PROJECT_SOURCE_DIR}/tests/consumer/check_git_version.cmake)
+    set_tests_properties(consumer.version_from_git_tag PROPERTIES LABELS "consumer")
 endif()

@@ -1,8 +1,11 @@
-# cmake -DSOURCE_DIR=repo -DWORK_DIR=dir -DCONSUME=package|subdirectory [-DTOOLCHAIN=file]
+# cmake -DSOURCE_DIR=repo -DWORK_DIR=dir -DCONSUME=package|subdirectory|fetchcontent
+#       [-DTOOLCHAIN=file]
 #       -P run_consumer.cmake
 # Builds tests/consumer as a user's project would. package: configures the library alone (no
 # tools, tests or images), installs it into WORK_DIR/stage, checks the installed files, makes the
 # cpack tarball, then finds it with find_package. subdirectory: add_subdirectory of SOURCE_DIR.
+# fetchcontent: FetchContent from SOURCE_DIR's git repository at its HEAD commit (committed
+# work only; skipped outside a git work tree).
 # Without TOOLCHAIN the program runs and must print the right roll. Also checks that the README's
 # "Use it in your project" example is tests/consumer/attitude.cpp, word for word.
 foreach(v SOURCE_DIR WORK_DIR CONSUME)
@@ -71,6 +74,14 @@ if(CONSUME STREQUAL "package")
     endif()
     # A cross build finds packages only under CMAKE_FIND_ROOT_PATH.
     set(find -DCMAKE_PREFIX_PATH=${stage} -DCMAKE_FIND_ROOT_PATH=${stage})
+elseif(CONSUME STREQUAL "fetchcontent")
+    execute_process(COMMAND git -C ${SOURCE_DIR} rev-parse HEAD OUTPUT_VARIABLE head
+                    OUTPUT_STRIP_TRAILING_WHITESPACE RESULT_VARIABLE rc ERROR_QUIET)
+    if(NOT rc EQUAL 0)
+        message("SKIPPED: ${SOURCE_DIR} is not a git work tree")
+        return()
+    endif()
+    set(find -DMPU6050_ATTITUDE_GIT_REPOSITORY=${SOURCE_DIR} -DMPU6050_ATTITUDE_GIT_TAG=${head})
 else()
     set(find -DMPU6050_ATTITUDE_SOURCE_DIR=${SOURCE_DIR})
 endif()

@@ -1,0 +1,31 @@
+# cmake -DSOURCE_DIR=repo -DWORK_DIR=dir -P check_git_version.cmake
+# The package version comes from the newest vX.Y.Z tag (toolchain/modules/GitVersion.cmake): a
+# scratch repository without a tag gives the fallback, with v1.2.3 and then a newer v1.10.0 on
+# later commits gives those; an unrelated tag is ignored, and a folder outside git falls back.
+include(${SOURCE_DIR}/toolchain/modules/GitVersion.cmake)
+file(REMOVE_RECURSE ${WORK_DIR})
+file(MAKE_DIRECTORY ${WORK_DIR}/repo ${WORK_DIR}/plain)
+function(git)
+    execute_process(COMMAND git -C ${WORK_DIR}/repo -c user.name=t -c user.email=t@t ${ARGN}
+                    RESULT_VARIABLE rc OUTPUT_QUIET ERROR_QUIET)
+    if(NOT rc EQUAL 0)
+        message(FATAL_ERROR "git ${ARGN} failed")
+    endif()
+endfunction()
+function(expect dir want)
+    git_release_version(got ${dir} 0.1.0)
+    if(NOT got STREQUAL want)
+        message(FATAL_ERROR "${dir}: version ${got}, expected ${want}")
+    endif()
+    message("${dir}: ${got}")
+endfunction()
+expect(${WORK_DIR}/plain 0.1.0)
+git(init -q)
+git(commit -q --allow-empty -m one)
+expect(${WORK_DIR}/repo 0.1.0)
+git(tag v1.2.3)
+git(commit -q --allow-empty -m two)
+git(tag nightly)
+expect(${WORK_DIR}/repo 1.2.3)
+git(tag v1.10.0)
+expect(${WORK_DIR}/repo 1.10.0)
