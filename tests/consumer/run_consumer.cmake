@@ -3,7 +3,8 @@
 #       -P run_consumer.cmake
 # Builds tests/consumer as a user's project would. package: configures the library alone (no
 # tools, tests or images), installs it into WORK_DIR/stage, checks the installed files, makes the
-# cpack tarball, then finds it with find_package. subdirectory: add_subdirectory of SOURCE_DIR.
+# cpack tarball, builds the program with pkg-config's flags (host), then finds it with
+# find_package. subdirectory: add_subdirectory of SOURCE_DIR.
 # fetchcontent: FetchContent from SOURCE_DIR's git repository at its HEAD commit (committed
 # work only; skipped outside a git work tree).
 # Without TOOLCHAIN the program runs and must print the right roll. Also checks that the README's
@@ -72,6 +73,21 @@ if(CONSUME STREQUAL "package")
     if(NOT run_output MATCHES "lib/cmake/mpu6050_attitude/mpu6050_attitude-config.cmake")
         message(FATAL_ERROR "${tarball} has no package config:\n${run_output}")
     endif()
+    # pkg-config, for builds without CMake: the same program from the .pc file's flags.
+    find_program(PKG_CONFIG pkg-config)
+    if(PKG_CONFIG AND NOT TOOLCHAIN)
+        set(ENV{PKG_CONFIG_PATH} ${stage}/lib/pkgconfig)
+        run(${PKG_CONFIG} --cflags --libs mpu6050_attitude)
+        string(STRIP "${run_output}" flags)
+        separate_arguments(flags UNIX_COMMAND "${flags}")
+        run(c++ ${consumer_dir}/attitude.cpp ${consumer_dir}/main.cpp ${flags}
+            -o ${WORK_DIR}/consumer_pkg_config)
+        run(${WORK_DIR}/consumer_pkg_config)
+        if(NOT run_output MATCHES "roll (30\\.0|29\\.9)[0-9]* deg")
+            message(FATAL_ERROR "the pkg-config build printed:\n${run_output}")
+        endif()
+        message("pkg-config build: ${run_output}")
+    endif()
     # A cross build finds packages only under CMAKE_FIND_ROOT_PATH.
     set(find -DCMAKE_PREFIX_PATH=${stage} -DCMAKE_FIND_ROOT_PATH=${stage})
 elseif(CONSUME STREQUAL "fetchcontent")
@@ -95,7 +111,7 @@ if(TOOLCHAIN)
 else()
     run(${WORK_DIR}/consumer/consumer)
     message("${run_output}")
-    if(NOT run_output MATCHES "roll 30\\.0[0-9]* deg|roll 29\\.9[0-9]* deg")
+    if(NOT run_output MATCHES "roll (30\\.0|29\\.9)[0-9]* deg")
         message(FATAL_ERROR "unexpected output of the consumer program")
     endif()
 endif()
