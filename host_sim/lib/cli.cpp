@@ -35,6 +35,16 @@ bool Parsed::has(const std::string& name) const {
                        [&](const auto& entry) { return entry.first == name; });
 }
 
+std::vector<std::string> Parsed::get_all(const std::string& name) const {
+    std::vector<std::string> all;
+    for (const auto& [key, value] : values_) {
+        if (key == name) {
+            all.push_back(value);
+        }
+    }
+    return all;
+}
+
 std::optional<std::string> Parsed::get(const std::string& name) const {
     std::optional<std::string> found;
     for (const auto& [key, value] : values_) {

@@ -28,6 +28,8 @@ class Parsed {
     [[nodiscard]] bool has(const std::string& name) const;
     /// The option's last value, if given.
     [[nodiscard]] std::optional<std::string> get(const std::string& name) const;
+    /// Every value of an option given more than once, in order (`--command a --command b`).
+    [[nodiscard]] std::vector<std::string> get_all(const std::string& name) const;
     [[nodiscard]] const std::vector<std::string>& positionals() const { return positionals_; }
 
   private:

@@ -19,49 +19,119 @@ namespace imu_sim::decode {
 
 namespace {
 
-/// The decoder for the chosen mode, handing rows to the options' sink or into a DecodeRun.
+/// The decoder for the chosen mode (or both, until one recognises the stream: StreamMode::Auto),
+/// handing samples and rows to the options' sinks or into a DecodeRun.
 class Session {
   public:
-    Session(StreamMode mode, DecodeRun& run, const DecodeOptions& options) {
-        DecodeSinks sinks;
-        const auto& on_row = options.on_row;
-        sinks.sample = [&run, on_row](const DecodedSample& s) {
-            const EstimateRow row{static_cast<double>(s.time_us) / 1e6, s.q[0], s.q[1], s.q[2],
-                                  s.q[3]};
-            if (on_row) {
-                on_row(row);
-            } else {
-                run.rows.push_back(row);
-            }
-        };
-        sinks.message = options.on_message;
-        if (mode == StreamMode::Binary) {
-            binary_.emplace(std::move(sinks));
-        } else {
-            text_.emplace(std::move(sinks));
+    /// `keep_both` (Auto only): both decoders read everything and every message is passed on at
+    /// once, whichever decoder found it (waiting for a command's reply, which comes in the mode
+    /// the command may have just set).
+    Session(StreamMode mode, DecodeRun& run, const DecodeOptions& options, bool keep_both = false)
+        : run_{run}, options_{options}, keep_both_{keep_both && mode == StreamMode::Auto} {
+        if (mode != StreamMode::Text) {
+            binary_.emplace(sinks(StreamMode::Binary));
+        }
+        if (mode != StreamMode::Binary) {
+            text_.emplace(sinks(StreamMode::Text));
+        }
+        if (mode != StreamMode::Auto) {
+            decided_ = mode;
         }
     }
+    Session(const Session&) = delete;
+    Session& operator=(const Session&) = delete;
+
     void feed(const std::uint8_t* data, std::size_t n) {
-        if (binary_) {
+        if (binary_ && (keep_both_ || decided_ != StreamMode::Text)) {
             binary_->feed(data, n);
-        } else {
+        }
+        if (text_ && (keep_both_ || decided_ != StreamMode::Binary)) {
             text_->feed(data, n);
         }
     }
     void finish() {
-        if (binary_) {
+        if (binary_ && decided_ != StreamMode::Text) {
             binary_->finish();
-        } else {
+        }
+        if (text_ && decided_ != StreamMode::Binary) {
             text_->finish();
         }
+        resolve();
     }
+    /// Still undecided: when only one decoder found device messages, the stream is that
+    /// decoder's (a device that sends no samples, e.g. only replies) and its messages are
+    /// passed on.
+    void resolve() {
+        if (decided_ != StreamMode::Auto) {
+            return;
+        }
+        if (!held_[0].empty() && held_[1].empty()) {
+            decide(StreamMode::Binary);
+        } else if (held_[0].empty() && !held_[1].empty()) {
+            decide(StreamMode::Text);
+        }
+    }
+    [[nodiscard]] StreamMode mode() const { return decided_; }
     [[nodiscard]] const DecodeStats& stats() const {
-        return binary_ ? binary_->stats() : text_->stats();
+        if (decided_ == StreamMode::Text || !binary_) {
+            return text_->stats();
+        }
+        return binary_->stats();
     }
 
   private:
+    static std::size_t index(StreamMode m) { return m == StreamMode::Binary ? 0 : 1; }
+
+    DecodeSinks sinks(StreamMode own) {
+        DecodeSinks s;
+        s.sample = [this, own](const DecodedSample& sample) {
+            if (decided_ == StreamMode::Auto) {
+                decide(own);
+            }
+            if (decided_ == own) {
+                deliver(sample);
+            }
+        };
+        s.message = [this, own](const std::string& text) {
+            if (decided_ == own || keep_both_) {
+                if (options_.on_message) {
+                    options_.on_message(text);
+                }
+            } else if (decided_ == StreamMode::Auto) {
+                held_[index(own)].push_back(text);
+            }
+        };
+        return s;
+    }
+    void decide(StreamMode m) {
+        decided_ = m;
+        for (const std::string& text : held_[index(m)]) {
+            if (options_.on_message) {
+                options_.on_message(text);
+            }
+        }
+        held_[0].clear();
+        held_[1].clear();
+    }
+    void deliver(const DecodedSample& s) {
+        if (options_.on_sample) {
+            options_.on_sample(s, stats());
+        }
+        const EstimateRow row{static_cast<double>(s.time_us) / 1e6, s.q[0], s.q[1], s.q[2], s.q[3]};
+        if (options_.on_row) {
+            options_.on_row(row);
+        } else if (!options_.on_sample) {
+            run_.rows.push_back(row);
+        }
+    }
+
+    DecodeRun& run_;
+    const DecodeOptions& options_;
+    bool keep_both_;
+    StreamMode decided_ = StreamMode::Auto;
     std::optional<BinaryFrameDecoder> binary_;
     std::optional<TextLineDecoder> text_;
+    std::vector<std::string> held_[2]; ///< messages before the mode is known: binary, text
 };
 
 constexpr std::size_t kChunk = 4096;
@@ -97,9 +167,68 @@ void feed_limited(Session& session, const DecodeOptions& o, const std::uint8_t* 
     }
 }
 
+/// A device's reply to a command: the application's "ok: ...", "error: ..." or "status: ...".
+bool is_reply(const std::string& text) {
+    return text.rfind("ok", 0) == 0 || text.rfind("error", 0) == 0 || text.rfind("status", 0) == 0;
+}
+
+/// Sends each command and waits for its reply, each with decoders of its own that read both
+/// modes (a reply may come in the mode the command has just set). False when the port failed, or
+/// before decoding when a command got no reply or was refused.
+bool send_commands(const DecodeOptions& o, SerialPort& port, DecodeRun& run) {
+    std::uint8_t buf[kChunk];
+    for (const std::string& line : o.commands) {
+        CommandReply reply{line, {}, false, false};
+        DecodeOptions wait;
+        wait.on_message = [&](const std::string& text) {
+            reply.replies.push_back(text);
+            if (!reply.answered && is_reply(text)) {
+                reply.answered = true;
+                reply.refused = text.rfind("error", 0) == 0;
+            }
+            if (o.on_message) {
+                o.on_message(text);
+            }
+        };
+        DecodeRun scratch;
+        Session session(StreamMode::Auto, scratch, wait, true);
+        const std::string bytes = line + "\r\n";
+        std::string error;
+        if (!port.write(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size(), 1000,
+                        error)) {
+            run.error = o.input + ": sending '" + line + "': " + error;
+            return false;
+        }
+        const auto deadline =
+            std::chrono::steady_clock::now() + std::chrono::duration<double>(o.command_timeout_s);
+        while (!reply.answered && std::chrono::steady_clock::now() < deadline &&
+               (o.stop == nullptr || !o.stop->load())) {
+            const auto got = port.read(buf, sizeof buf, kPollMs, error);
+            if (!got) {
+                run.error = o.input + ": waiting for the reply to '" + line + "': " + error;
+                return false;
+            }
+            session.feed(buf, *got);
+        }
+        run.commands.push_back(reply);
+        if (!o.commands_only && (!reply.answered || reply.refused)) {
+            run.stop_reason = "a command failed";
+            return false; // decoding after a refused setting would record the wrong stream
+        }
+    }
+    return true;
+}
+
 void read_serial(const DecodeOptions& o, Session& session, DecodeRun& run) {
     auto port = SerialPort::open(o.input, o.baud, run.error);
     if (!port) {
+        return;
+    }
+    if (!send_commands(o, *port, run)) {
+        return;
+    }
+    if (o.commands_only) {
+        run.stop_reason = "commands sent";
         return;
     }
     const auto start = std::chrono::steady_clock::now();
@@ -164,10 +293,23 @@ void read_stream(const DecodeOptions& o, Session& session, DecodeRun& run) {
 
 } // namespace
 
+const char* to_string(StreamMode mode) {
+    switch (mode) {
+    case StreamMode::Binary: return "binary";
+    case StreamMode::Text: return "text";
+    case StreamMode::Auto: return "auto";
+    }
+    return "auto";
+}
+
 DecodeRun run_decode(const DecodeOptions& options) {
     DecodeRun run;
     Session session(options.mode, run, options);
     run.serial = options.input != "-" && is_serial_path(options.input);
+    if (!options.commands.empty() && !run.serial) {
+        run.error = options.input + ": commands can only be sent to a serial port";
+        return run;
+    }
     if (run.serial) {
         read_serial(options, session, run);
     } else {
@@ -177,6 +319,7 @@ DecodeRun run_decode(const DecodeOptions& options) {
         session.finish();
     }
     run.stats = session.stats();
+    run.mode = session.mode();
     return run;
 }
 
@@ -189,6 +332,7 @@ DecodeRun decode_bytes(const std::string& bytes, StreamMode mode) {
     session.feed(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size());
     session.finish();
     run.stats = session.stats();
+    run.mode = session.mode();
     run.stop_reason = "end of input";
     return run;
 }

@@ -15,7 +15,22 @@
 
 namespace imu_sim::decode {
 
-enum class StreamMode { Binary, Text };
+/// Auto: both decoders read the stream from its first byte until one of them finds a valid
+/// sample (a CRC-checked frame, or a line with every field valid and a unit quaternion); from
+/// then on only that one. Device messages found before are kept and passed on once the mode is
+/// known (the winner's only), or at the end when only one decoder found any.
+enum class StreamMode { Binary, Text, Auto };
+
+/// "binary", "text" or "auto".
+const char* to_string(StreamMode mode);
+
+/// A command for the device and what came back.
+struct CommandReply {
+    std::string command;              ///< the line sent (without its "\r\n")
+    std::vector<std::string> replies; ///< the device's messages read while waiting
+    bool answered = false;            ///< a reply ("ok...", "error...", "status...") came
+    bool refused = false;             ///< that reply was "error..."
+};
 
 struct DecodeOptions {
     std::string input; ///< file path, "-" for stdin, or a terminal device
@@ -24,10 +39,20 @@ struct DecodeOptions {
     std::optional<std::uint64_t> max_frames; ///< stop after this many valid samples
     std::optional<double> max_seconds;       ///< stop after this much wall-clock time
     const std::atomic<bool>* stop = nullptr; ///< set (e.g. by SIGINT) to stop reading
+    /// Serial ports only: command lines sent one by one before decoding, each followed by a
+    /// wait of at most command_timeout_s for the device's reply (a message starting with "ok",
+    /// "error" or "status"); samples read meanwhile are not decoded into rows.
+    std::vector<std::string> commands;
+    double command_timeout_s = 2.0;
+    bool commands_only = false; ///< stop after the commands' replies (`imu-sim send`)
     /// Device messages as they arrive (may be empty), already made printable.
     std::function<void(const std::string&)> on_message;
     /// Each estimate row as soon as it is decoded. When set, DecodeRun::rows stays empty.
     std::function<void(const EstimateRow&)> on_row;
+    /// Each decoded sample (sequence, unwrapped time, quaternion, flags) as soon as it is
+    /// decoded, with the counters so far; called before on_row. When set without on_row,
+    /// DecodeRun::rows stays empty too.
+    std::function<void(const DecodedSample&, const DecodeStats&)> on_sample;
     /// Called after every read or poll timeout, at most 50 ms apart (e.g. to flush the output).
     std::function<void()> on_idle;
 };
@@ -36,8 +61,10 @@ struct DecodeRun {
     std::vector<EstimateRow> rows; ///< t_s (unwrapped time / 1e6), q; empty with on_row
     DecodeStats stats;
     bool serial = false;
-    std::string stop_reason; ///< "end of file", "--count reached", "interrupted", ...
-    std::string error;       ///< non-empty: the input could not be read at all
+    StreamMode mode = StreamMode::Binary; ///< the mode decoded (Auto: none was recognised)
+    std::vector<CommandReply> commands;   ///< one per command sent, in order
+    std::string stop_reason;              ///< "end of file", "--count reached", "interrupted", ...
+    std::string error;                    ///< non-empty: the input could not be read at all
 };
 
 DecodeRun run_decode(const DecodeOptions& options);

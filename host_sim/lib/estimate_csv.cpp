@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <charconv>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -62,18 +61,11 @@ bool normalise(double q[4]) {
     return true;
 }
 
-std::int64_t now_ms() {
-    return std::chrono::duration_cast<std::chrono::milliseconds>(
-               std::chrono::steady_clock::now().time_since_epoch())
-        .count();
-}
+} // namespace
 
-/// One row as text: t_s with 6 decimals and the quaternion with 17 significant digits, the
-/// text printf's "%.6f" and "%.17g" give (std::to_chars with a precision, C++17
-/// [charconv.to.chars], without printf's per-call format parsing).
-void append_row(std::string& text, const EstimateRow& r) {
+void append_estimate_row(std::string& text, const EstimateRow& r) {
     char line[160];
-    char* const end = line + sizeof line - 1; // room for the '\n'
+    char* const end = line + sizeof line;
     auto put = std::to_chars(line, end, r.t_s, std::chars_format::fixed, 6);
     for (const double v : {r.qw, r.qx, r.qy, r.qz}) {
         if (put.ec != std::errc{} || put.ptr == end) {
@@ -82,18 +74,15 @@ void append_row(std::string& text, const EstimateRow& r) {
         *put.ptr = ',';
         put = std::to_chars(put.ptr + 1, end, v, std::chars_format::general, 17);
     }
-    if (put.ec != std::errc{}) { // a huge time: printf's text, whatever its length
+    if (put.ec != std::errc{} || put.ptr == end) { // a huge time: printf's text, any length
         char big[512];
-        const int n = std::snprintf(big, sizeof big, "%.6f,%.17g,%.17g,%.17g,%.17g\n", r.t_s, r.qw,
+        const int n = std::snprintf(big, sizeof big, "%.6f,%.17g,%.17g,%.17g,%.17g", r.t_s, r.qw,
                                     r.qx, r.qy, r.qz);
         text.append(big, n > 0 ? std::min(static_cast<std::size_t>(n), sizeof big - 1) : 0U);
         return;
     }
-    *put.ptr = '\n';
-    text.append(line, static_cast<std::size_t>(put.ptr + 1 - line));
+    text.append(line, static_cast<std::size_t>(put.ptr - line));
 }
-
-} // namespace
 
 bool read_estimate_csv(const std::string& path, EstimateFile& out, std::string& error) {
     out = EstimateFile{};
@@ -197,48 +186,33 @@ EstimateWriter::open(const std::string& path, std::string& error,
         writer.add_comment(key, value);
     }
     writer.with_moving_ = with_moving;
-    writer.pending_ += with_moving ? "t_s,qw,qx,qy,qz,moving\n" : "t_s,qw,qx,qy,qz\n";
-    writer.last_flush_ms_ = now_ms();
+    writer.out_.add(with_moving ? "t_s,qw,qx,qy,qz,moving\n" : "t_s,qw,qx,qy,qz\n");
     return writer;
 }
 
 bool EstimateWriter::add(const EstimateRow& row, bool moving) {
-    append_row(pending_, row);
+    std::string line;
+    append_estimate_row(line, row);
     if (with_moving_) {
-        pending_.insert(pending_.size() - 1, moving ? ",1" : ",0");
+        line += moving ? ",1" : ",0";
     }
+    line += '\n';
     ++rows_;
-    if (pending_.size() >= (std::size_t{1} << 16)) {
-        const bool ok = out_.write(pending_);
-        pending_.clear();
-        return ok;
-    }
-    return true;
+    return out_.add(line);
 }
 
 void EstimateWriter::add_comment(const std::string& key, const std::string& value) {
     std::string line = "# " + key + ": " + value;
     std::replace_if(
         line.begin(), line.end(), [](char c) { return c == '\n' || c == '\r'; }, ' ');
-    pending_ += line + "\n";
+    out_.add(line + "\n");
 }
 
 bool EstimateWriter::flush_if_due() {
-    const std::int64_t now = now_ms();
-    if (!out_.interactive() && now - last_flush_ms_ < 100) {
-        return true;
-    }
-    last_flush_ms_ = now;
-    const bool ok = out_.write(pending_) && out_.flush();
-    pending_.clear();
-    return ok;
+    return out_.flush_if_due();
 }
 
 bool EstimateWriter::commit(std::string& error) {
-    if (!out_.write(pending_)) {
-        return out_.commit(error); // reports the write error and keeps the old file
-    }
-    pending_.clear();
     return out_.commit(error);
 }
 

@@ -61,12 +61,14 @@ class EstimateWriter {
   private:
     explicit EstimateWriter(io::Output out) : out_{std::move(out)} {}
 
-    io::Output out_;
-    std::string pending_;
+    io::PacedOutput out_;
     std::uint64_t rows_ = 0;
-    std::int64_t last_flush_ms_ = 0;
     bool with_moving_ = false;
 };
+
+/// One estimate row as the CSV writes it, `t_s,qw,qx,qy,qz` without the line end: t_s with 6
+/// decimals and the quaternion with 17 significant digits (round-trips a double).
+void append_estimate_row(std::string& text, const EstimateRow& row);
 
 using Comments = std::vector<std::pair<std::string, std::string>>;
 

@@ -7,6 +7,7 @@
 
 #include <array>
 #include <cerrno>
+#include <chrono>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
@@ -399,6 +400,43 @@ bool Output::commit(std::string& error) {
     }
     done_ = true;
     return true;
+}
+
+namespace {
+std::int64_t steady_ms() {
+    return std::chrono::duration_cast<std::chrono::milliseconds>(
+               std::chrono::steady_clock::now().time_since_epoch())
+        .count();
+}
+} // namespace
+
+PacedOutput::PacedOutput(Output out) : out_{std::move(out)}, last_flush_ms_{steady_ms()} {}
+
+bool PacedOutput::add(std::string_view text) {
+    pending_.append(text);
+    if (pending_.size() < (std::size_t{1} << 16)) {
+        return true;
+    }
+    const bool ok = out_.write(pending_);
+    pending_.clear();
+    return ok;
+}
+
+bool PacedOutput::flush_if_due() {
+    const std::int64_t now = steady_ms();
+    if (!out_.interactive() && now - last_flush_ms_ < 100) {
+        return true;
+    }
+    last_flush_ms_ = now;
+    const bool ok = out_.write(pending_) && out_.flush();
+    pending_.clear();
+    return ok;
+}
+
+bool PacedOutput::commit(std::string& error) {
+    out_.write(pending_); // a failure is kept by the Output and reported by commit()
+    pending_.clear();
+    return out_.commit(error);
 }
 
 bool write_file(const std::string& path, std::string_view bytes, std::string& error) {

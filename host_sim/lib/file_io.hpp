@@ -11,6 +11,7 @@
 //  - an output that is one of the inputs (same device and inode, or the same path for files
 //    not yet created) is refused before anything is opened for writing.
 // Messages are `path: what: the operating system's reason`.
+#include <cstdint>
 #include <cstdio>
 #include <optional>
 #include <string>
@@ -88,6 +89,27 @@ class Output {
     bool interactive_ = false;
     int errno_ = 0; ///< the first write error
     bool done_ = false;
+};
+
+/// A live output (decode's rows as they come): text gathered and written in blocks, flushed at
+/// once to a terminal or pipe and at least every 100 ms to a file.
+class PacedOutput {
+  public:
+    explicit PacedOutput(Output out);
+
+    /// Adds text; writes a block once 64 KiB have gathered. False once a write has failed.
+    bool add(std::string_view text);
+    /// Writes and flushes what has gathered when the output is interactive or 100 ms have
+    /// passed since the last flush.
+    bool flush_if_due();
+    /// Writes the rest and completes the file (Output::commit).
+    bool commit(std::string& error);
+    [[nodiscard]] bool to_stdout() const { return out_.to_stdout(); }
+
+  private:
+    Output out_;
+    std::string pending_;
+    std::int64_t last_flush_ms_ = 0;
 };
 
 /// Writes `bytes` to `path` through an Output. False with `error` on failure.

@@ -14,13 +14,25 @@
 namespace imu_sim::decode {
 
 namespace {
-// No valid frame encodes to more bytes than this; longer segments are dropped unbuffered.
+// No valid frame encodes to more bytes than this; of a longer segment only its tail is kept.
 constexpr std::size_t kMaxSegment = protocol::cobs_max_encoded_size(protocol::kMaxDecodedFrame);
-constexpr std::size_t kSampleEncoded = protocol::kSampleFrameSize - 1U; // without the delimiter
+constexpr std::size_t kMinEncoded = 4U; // a COBS code byte, the header and the CRC
+
+/// True when the COBS code bytes from `s` lead exactly to its end: a frame could start here.
+bool cobs_chain_ends_at(const std::uint8_t* s, std::size_t n) {
+    std::size_t i = 0;
+    while (i < n) {
+        if (s[i] == 0U) {
+            return false;
+        }
+        i += s[i];
+    }
+    return i == n;
+}
 } // namespace
 
 BinaryFrameDecoder::BinaryFrameDecoder(DecodeSinks sinks) : sinks_{std::move(sinks)} {
-    segment_.reserve(kMaxSegment);
+    segment_.reserve(2U * kMaxSegment);
     decoded_.resize(protocol::kMaxDecodedFrame);
 }
 
@@ -48,12 +60,12 @@ void BinaryFrameDecoder::feed(const std::uint8_t* data, std::size_t n) {
 
 void BinaryFrameDecoder::append(const std::uint8_t* data, std::size_t n) {
     while (n > 0U) {
-        if (segment_.size() == kMaxSegment) {
-            // Too long for any frame: keep only the tail a sample frame could still end in.
+        if (segment_.size() == 2U * kMaxSegment) {
+            // Too long for any frame: keep only the tail any frame could still end in.
             segment_.erase(segment_.begin(),
-                           segment_.end() - static_cast<std::ptrdiff_t>(kSampleEncoded - 1U));
+                           segment_.end() - static_cast<std::ptrdiff_t>(kMaxSegment));
         }
-        const std::size_t take = std::min(n, kMaxSegment - segment_.size());
+        const std::size_t take = std::min(n, 2U * kMaxSegment - segment_.size());
         segment_.insert(segment_.end(), data, data + take);
         segment_bytes_ += take;
         data += take;
@@ -77,13 +89,19 @@ void BinaryFrameDecoder::segment_done(bool lenient) {
     if (n <= kMaxSegment) {
         problem = try_frame(segment_.data(), n, crc_error);
     }
-    if (problem != nullptr && n > kSampleEncoded) {
-        bool tail_crc_error = false;
-        const std::uint8_t* tail = segment_.data() + (segment_.size() - kSampleEncoded);
-        if (try_frame(tail, kSampleEncoded, tail_crc_error) == nullptr) {
-            stats_.garbage_bytes += n - kSampleEncoded; // junk glued in front of a good frame
-            segment_.clear();
-            return;
+    if (problem != nullptr) {
+        // Junk glued in front of a good frame (noise, boot text, a switch from text mode): the
+        // longest tail that is a whole COBS chain and a valid frame is that frame.
+        const std::size_t size = segment_.size();
+        const std::size_t first = size > kMaxSegment ? size - kMaxSegment : 1U;
+        for (std::size_t p = first; p + kMinEncoded <= size; ++p) {
+            bool tail_crc_error = false;
+            if (cobs_chain_ends_at(segment_.data() + p, size - p) &&
+                try_frame(segment_.data() + p, size - p, tail_crc_error) == nullptr) {
+                stats_.garbage_bytes += n - (size - p);
+                segment_.clear();
+                return;
+            }
         }
     }
     segment_.clear();

@@ -3,8 +3,9 @@
 // byte chunks of any size, splits on 0x00, COBS-decodes, checks length, CRC, version and type,
 // and hands valid samples and messages to the sinks. Resynchronises at every 0x00: a corrupted
 // frame costs that frame only. Bytes glued in front of a frame without a 0x00 between (noise on
-// an idle line, boot messages) are skipped: a failed segment whose last 29 bytes form a valid
-// sample frame yields that frame, and only the prefix is garbage. The segment before the first
+// an idle line, boot messages, text before a switch to binary mode) are skipped: a failed
+// segment whose longest tail that is a whole COBS chain forms a valid frame (sample or message)
+// yields that frame, and only the prefix is garbage. The segment before the first
 // 0x00 (joining mid-stream) and an unterminated tail are decoded if whole, else counted as
 // garbage only (no error). A CRC-valid sample is still refused (counted as invalid) when its
 // quaternion breaks the protocol's promise: a component beyond +-2^30 in Q30, a norm not 1, or

@@ -1,6 +1,7 @@
 #include "host_sim/lib/serial_port.hpp"
 
 #include <cerrno>
+#include <chrono>
 #include <cstring>
 #include <fcntl.h>
 #include <poll.h>
@@ -68,9 +69,10 @@ std::optional<SerialPort> SerialPort::open(const std::string& path, unsigned bau
         error = "unsupported baud rate " + std::to_string(baud);
         return std::nullopt;
     }
-    const int fd = ::open(path.c_str(), O_RDONLY | O_NOCTTY | O_CLOEXEC);
+    // Read-write: the device's commands go out on the same port.
+    const int fd = ::open(path.c_str(), O_RDWR | O_NOCTTY | O_CLOEXEC);
     if (fd < 0) {
-        error = path + ": cannot open: " + errno_text();
+        error = path + ": cannot open for reading and writing: " + errno_text();
         return std::nullopt;
     }
     SerialPort port{fd};
@@ -157,6 +159,42 @@ std::optional<std::size_t> SerialPort::read(std::uint8_t* data, std::size_t n, i
     }
     error = "serial port closed (hang-up)";
     return std::nullopt;
+}
+
+bool SerialPort::write(const std::uint8_t* data, std::size_t n, int timeout_ms,
+                       std::string& error) {
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(timeout_ms);
+    std::size_t done = 0;
+    while (done < n) {
+        const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
+                              deadline - std::chrono::steady_clock::now())
+                              .count();
+        if (left <= 0) {
+            error = "write timed out after " + std::to_string(timeout_ms) + " ms (" +
+                    std::to_string(done) + " of " + std::to_string(n) + " bytes sent)";
+            return false;
+        }
+        pollfd p{fd_, POLLOUT, 0};
+        const int ready = ::poll(&p, 1, static_cast<int>(left));
+        if (ready < 0 && errno != EINTR) {
+            error = "write failed: " + errno_text();
+            return false;
+        }
+        if (ready <= 0) {
+            continue;
+        }
+        if ((p.revents & (POLLHUP | POLLERR | POLLNVAL)) != 0 && (p.revents & POLLOUT) == 0) {
+            error = "serial port closed (hang-up)";
+            return false;
+        }
+        const ssize_t put = ::write(fd_, data + done, n - done);
+        if (put < 0 && errno != EINTR && errno != EAGAIN) {
+            error = "write failed: " + errno_text();
+            return false;
+        }
+        done += put > 0 ? static_cast<std::size_t>(put) : 0U;
+    }
+    return true;
 }
 
 } // namespace imu_sim

@@ -1,7 +1,7 @@
 #pragma once
-// A serial port (or pseudo-terminal) opened for reading in raw mode with POSIX termios: 8N1, no
-// flow control, no echo, no line discipline, baud set. Reads wait at most a given time, so a
-// caller can honour a deadline or a Ctrl-C flag. Linux / POSIX only (host tool).
+// A serial port (or pseudo-terminal) opened for reading and writing in raw mode with POSIX termios:
+// 8N1, no flow control, no echo, no line discipline, baud set. Reads wait at most a given time, so
+// a caller can honour a deadline or a Ctrl-C flag. Linux / POSIX only (host tool).
 #include <cstddef>
 #include <cstdint>
 #include <optional>
@@ -30,7 +30,8 @@ bool is_supported_baud(unsigned baud);
 
 class SerialPort {
   public:
-    /// Opens `path` for reading, raw 8N1 at `baud`. nullopt with `error` set on failure.
+    /// Opens `path` for reading and writing, raw 8N1 at `baud`. nullopt with `error` set on
+    /// failure.
     static std::optional<SerialPort> open(const std::string& path, unsigned baud,
                                           std::string& error);
 
@@ -45,6 +46,10 @@ class SerialPort {
     /// (hang-up, e.g. a USB adapter unplugged or a pty's other side closed, or a read error).
     std::optional<std::size_t> read(std::uint8_t* data, std::size_t n, int timeout_ms,
                                     std::string& error);
+
+    /// Writes all n bytes, waiting at most timeout_ms in all; false with `error` when the time
+    /// ran out (the bytes sent so far are said) or the port failed.
+    bool write(const std::uint8_t* data, std::size_t n, int timeout_ms, std::string& error);
 
   private:
     explicit SerialPort(int fd) : fd_{fd} {}

@@ -104,8 +104,10 @@ TextLineDecoder::TextLineDecoder(DecodeSinks sinks) : sinks_{std::move(sinks)} {
 void TextLineDecoder::feed(const std::uint8_t* data, std::size_t n) {
     for (std::size_t i = 0; i < n; ++i, ++offset_) {
         const char c = static_cast<char>(data[i]);
-        if (c == '\n') {
-            line_done(!synced_);
+        if (c == '\n' || c == '\0') {
+            // 0x00 never occurs in text but ends every binary frame: what comes before it is
+            // used if whole, else garbage, and a switch from binary to text resyncs at once.
+            line_done(c == '\0' || !synced_);
             synced_ = true;
             line_start_ = offset_ + 1U;
             continue;

@@ -7,7 +7,8 @@
 // well-formed line is still refused (counted as invalid) when its quaternion is not unit to
 // within its decimals, and its time goes through the SampleTimeline.
 // The partial line before the first LF (joining mid-stream) and an unterminated tail are used
-// if whole, else counted as garbage only.
+// if whole, else counted as garbage only; so is a line ended by 0x00 (a byte text never has,
+// ending every binary frame: a stream that switches from binary to text resyncs at once).
 #include <cstddef>
 #include <cstdint>
 #include <string>

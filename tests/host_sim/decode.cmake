@@ -74,6 +74,22 @@ decode_case(text_golden_stream
     ARGS "${decode_data}/stream_text.txt|--mode|text|-o|${decode_dir}/text.csv" RC 0
     OUT ${decode_dir}/text.csv EXPECT ${decode_data}/stream_text_expected.csv
     STDOUT "frames: +8\ncrc errors: +0\nmalformed: +1\ngarbage bytes: +79\nsequence gaps: +2 \\(2 frames lost\\)")
+# Without --mode the stream tells its mode: the text capture decodes as with --mode text.
+decode_case(text_mode_told_from_the_stream
+    ARGS "${decode_data}/stream_text.txt|-o|${decode_dir}/text_auto.csv" RC 0
+    OUT ${decode_dir}/text_auto.csv EXPECT ${decode_data}/stream_text_expected.csv
+    STDOUT "\\(text\\)\nframes: +8\ncrc errors: +0\nmalformed: +1")
+decode_case(binary_mode_told_from_the_stream
+    ARGS "${decode_data}/stream_binary.bin|-o|${decode_dir}/binary_auto.csv" RC 0
+    OUT ${decode_dir}/binary_auto.csv EXPECT ${decode_data}/stream_binary_expected.csv
+    STDOUT "\\(binary\\)\n${counts_binary}")
+# Serial-plotter lines: sample 0 is the identity, sample 1 a 10 degree turn about z (yaw).
+decode_case(plotter_format
+    ARGS "${decode_data}/stream_binary.bin|--format|plotter|--count|2|-o|${decode_dir}/plot.txt"
+    RC 0 EXPECT ${decode_data}/stream_binary_plotter.txt OUT ${decode_dir}/plot.txt)
+decode_case(commands_need_a_serial_port
+    ARGS "${decode_data}/stream_binary.bin|--command|status|-o|${decode_dir}/cmd.csv" RC 1
+    STDERR "stream_binary.bin: commands can only be sent to a serial port")
 decode_case(csv_to_stdout_and_counters_to_stderr
     ARGS "--mode=binary|${decode_data}/stream_binary.bin|-o|-" RC 0
     EXPECT ${decode_data}/stream_binary_expected.csv STDERR "${counts_binary}")
@@ -88,7 +104,7 @@ decode_case(wrong_mode_finds_no_frames
     ARGS "${decode_data}/stream_binary.bin|--mode|text|-o|${decode_dir}/wrong.csv" RC 1
     STDERR "no valid text samples found \\(wrong --mode\\?\\)")
 decode_case(bad_mode ARGS "x.bin|--mode|hex|-o|y.csv" RC 2
-    STDERR "--mode: expected one of binary, text, got 'hex'")
+    STDERR "--mode: expected one of auto, binary, text, got 'hex'")
 decode_case(bad_baud ARGS "/dev/ttyUSB0|--baud|12345|-o|y.csv" RC 2
     STDERR "--baud: expected a standard rate")
 decode_case(bad_count ARGS "x.bin|--count|0|-o|y.csv" RC 2

@@ -598,7 +598,7 @@ TEST(DecodeToStdout, AppendsToWhatTheShellOpened) {
     const RunResult r = cli_test::run(o);
     ASSERT_EQ(r.status, 0) << r.err;
     const std::string log = read_file(dir + "/log");
-    EXPECT_EQ(log.rfind("header\nt_s,qw,qx,qy,qz\n", 0), 0U) << log;
+    EXPECT_EQ(log.rfind("header\nt_s,qw,qx,qy,qz,seq,flags\n", 0), 0U) << log;
     EXPECT_EQ(log.substr(7), read_file(kData + "/protocol/stream_binary_expected.csv"));
 }
 

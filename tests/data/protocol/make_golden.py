@@ -55,11 +55,13 @@ samples = []
 for k in range(10):
     a = math.radians(10.0 * k)
     q = (q30(math.cos(a / 2)), 0, 0, q30(math.sin(a / 2)))
-    samples.append(((SEQ0 + k) & 0xFFFFFFFF, (T0 + 10000 * k) & 0xFFFFFFFF, q, 0))
+    # flags: start-up on the first two, samples missed on the one after the lost sample 6
+    flags = 0x10 if k < 2 else 0x04 if k == 7 else 0
+    samples.append(((SEQ0 + k) & 0xFFFFFFFF, (T0 + 10000 * k) & 0xFFFFFFFF, q, flags))
 
 # Leading junk glued to the first frame (no 0x00 between): the decoder must still find sample 0.
 binary = bytearray(b'\x55\xaa\x13\x37\x42')
-csv_binary = ['t_s,qw,qx,qy,qz']
+csv_binary = ['t_s,qw,qx,qy,qz,seq,flags']
 for k, (seq, t, q, flags) in enumerate(samples):
     if k == 6:
         continue  # lost on the wire
@@ -74,14 +76,15 @@ for k, (seq, t, q, flags) in enumerate(samples):
         binary += frame(message_payload('cal done'))
     if k != 3:
         t_unwrapped = T0 + 10000 * k
-        csv_binary.append('%.6f,%s' % (t_unwrapped / 1e6,
-                                       ','.join('%.17g' % (c / float(1 << 30)) for c in q)))
+        csv_binary.append('%.6f,%s,%d,%d' % (t_unwrapped / 1e6,
+                                             ','.join('%.17g' % (c / float(1 << 30)) for c in q),
+                                             seq, flags))
 open('stream_binary.bin', 'wb').write(bytes(binary))
 open('stream_binary_expected.csv', 'w').write('\n'.join(csv_binary) + '\n')
 
 # --- the same samples as text lines with Euler angles (zyx, degrees, 2 decimals) ---
 text = 'x7\x01garbage\r\n# seq,t_us,qw,qx,qy,qz,z_deg,y_deg,x_deg,flags\r\n'
-csv_text = ['t_s,qw,qx,qy,qz']
+csv_text = ['t_s,qw,qx,qy,qz,seq,flags']
 for k, (seq, t, q, flags) in enumerate(samples):
     if k == 6:
         continue
@@ -94,7 +97,8 @@ for k, (seq, t, q, flags) in enumerate(samples):
         text += '# cal done\r\n'
     if k != 3:
         t_unwrapped = T0 + 10000 * k
-        csv_text.append('%.6f,%s' % (t_unwrapped / 1e6,
-                                     ','.join('%.17g' % float(fmt7(c)) for c in q)))
+        csv_text.append('%.6f,%s,%d,%d' % (t_unwrapped / 1e6,
+                                           ','.join('%.17g' % float(fmt7(c)) for c in q),
+                                           seq, flags))
 open('stream_text.txt', 'w', newline='').write(text)
 open('stream_text_expected.csv', 'w').write('\n'.join(csv_text) + '\n')

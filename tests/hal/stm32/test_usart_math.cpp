@@ -53,6 +53,21 @@ TEST(UsartBaud, FastRatesStayInsideTheReceiverTolerance) {
     EXPECT_EQ(std::abs(usart_baud_error_permille(16'000'000, 460'800)), 7);
 }
 
+TEST(UsartBaud, TheBoardsReachNineHundredKilobaudWithinHalfAPercent) {
+    // docs/protocol.md, "Baud rates": USART1 runs from APB2, 100 MHz on the Black Pill and
+    // 72 MHz on the Blue Pill. 921600 baud: BRR 109 gives 917431 (-0.45 %), BRR 78 923077
+    // (+0.16 %); 1 and 2 Mbaud are exact on both.
+    EXPECT_EQ(hal::stm32::usart_brr(100'000'000, 921'600), 109U);
+    EXPECT_EQ(usart_baud_error_permille(100'000'000, 921'600), -4);
+    EXPECT_EQ(hal::stm32::usart_brr(72'000'000, 921'600), 78U);
+    EXPECT_EQ(usart_baud_error_permille(72'000'000, 921'600), 1);
+    for (std::uint32_t pclk : {72'000'000U, 100'000'000U}) {
+        for (std::uint32_t baud : {1'000'000U, 2'000'000U}) {
+            EXPECT_EQ(usart_baud_error_permille(pclk, baud), 0) << pclk << " " << baud;
+        }
+    }
+}
+
 TEST(UsartBaud, RejectsBaudRatesTheClockCannotMake) {
     EXPECT_FALSE(hal::stm32::usart_brr_valid(8'000'000, 0));
     EXPECT_FALSE(hal::stm32::usart_brr_valid(8'000'000, 1'000'000)); // USARTDIV < 1
