@@ -1,5 +1,6 @@
 // imu-sim gen: a synthetic motion scenario through the MPU-6050 sensor model, written as a
 // register trace (or a sample CSV) plus the ground-truth orientation.
+#include <array>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -27,13 +28,19 @@ std::string description() {
         "Synthetic motion through an MPU-6050 sensor model (docs/simulation.md). An\n"
         "output ending in .csv or .csv.gz is a sample CSV (the tests/data/broad\n"
         "format), anything else a register trace (docs/trace-format.md). --truth\n"
-        "writes t_s,qw,qx,qy,qz,moving (moving = 1 after the initial rest).\n"
+        "writes t_s,qw,qx,qy,qz,moving (moving = 1 after the initial rest) and the\n"
+        "model's true gyro bias gyro_bias_x_rad_s,gyro_bias_y_rad_s,gyro_bias_z_rad_s.\n"
         "scenarios:\n";
     for (const auto& s : imu_sim::scenarios()) {
         text += "  " + std::string(s.name) + std::string(12 - std::string(s.name).size(), ' ') +
                 s.summary + "\n";
     }
     return text;
+}
+
+std::array<double, 3> bias_array(const imu_sim::Generator& generator) {
+    const fusion::Vec3<double> b = generator.gyro_bias_rad_s();
+    return {b.x, b.y, b.z};
 }
 
 /// Streams the rows to a sample CSV and the truth CSV.
@@ -45,7 +52,7 @@ bool write_csv(imu_sim::Generator& generator, const std::string& output,
     }
     std::optional<imu_sim::EstimateWriter> truth =
         truth_path ? imu_sim::EstimateWriter::open(*truth_path, error,
-                                                   {{"source", "imu-sim gen truth"}}, true)
+                                                   {{"source", "imu-sim gen truth"}}, true, true)
                    : std::nullopt;
     if (truth_path && !truth) {
         return false;
@@ -56,7 +63,8 @@ bool write_csv(imu_sim::Generator& generator, const std::string& output,
         samples->add(row);
         digest.add(row);
         if (truth) {
-            truth->add({row.t_s, row.qw, row.qx, row.qy, row.qz}, row.moving);
+            truth->add({row.t_s, row.qw, row.qx, row.qy, row.qz}, row.moving,
+                       bias_array(generator));
         }
     }
     if (!samples->commit(error)) {
@@ -75,9 +83,14 @@ bool write_trace(imu_sim::Generator& generator, const std::string& output,
                  const std::optional<std::string>& truth_path, std::string& error) {
     imu_sim::SampleFile file = generator.header();
     file.rows.reserve(generator.count());
+    std::vector<imu_sim::TruthRow> truth_rows;
     imu_sim::SampleRow row{};
     while (generator.next(row)) {
         file.rows.push_back(row);
+        if (truth_path) {
+            truth_rows.push_back(
+                {{row.t_s, row.qw, row.qx, row.qy, row.qz}, row.moving, bias_array(generator)});
+        }
     }
     auto imported = imu_sim::import_samples(file, "imu-sim gen");
     if (!imported.trace) {
@@ -90,15 +103,8 @@ bool write_trace(imu_sim::Generator& generator, const std::string& output,
     if (!truth_path) {
         return true;
     }
-    std::vector<imu_sim::EstimateRow> rows;
-    std::vector<bool> moving;
-    rows.reserve(file.rows.size());
-    for (const auto& r : file.rows) {
-        rows.push_back({r.t_s, r.qw, r.qx, r.qy, r.qz});
-        moving.push_back(r.moving);
-    }
     return imu_sim::write_truth_csv(
-        *truth_path, rows, moving, error,
+        *truth_path, truth_rows, error,
         {{"source", "imu-sim gen truth"}, {"samples_digest", imu_sim::samples_digest(file)}});
 }
 
@@ -119,7 +125,10 @@ int run(const std::vector<std::string>& args) {
          {"rate-dps", '\0', "DPS", "rotate-x/y/z: the rotation rate (default 90)"},
          {"roll", '\0', "DEG", "static/shake: tilt about x (default: random from the seed)"},
          {"pitch", '\0', "DEG", "static/shake: tilt about y (default: random from the seed)"},
-         {"ideal", '\0', "", "ideal sensor: only quantisation and saturation"}},
+         {"ideal", '\0', "", "ideal sensor: only quantisation and saturation"},
+         {"no-gyro-bias", '\0', "",
+          "no gyro bias (offset, drift, temperature term); all else and every random draw "
+          "as with it"}},
         description());
     int exit_code = 0;
     const auto parsed = parser.parse_or_exit(args, exit_code);
@@ -161,6 +170,7 @@ int run(const std::vector<std::string>& args) {
     sensor.accel_fs_g = static_cast<int>(accel_fs);
     sensor.gyro_fs_dps = static_cast<int>(gyro_fs);
     sensor.ideal = parsed->has("ideal");
+    sensor.gyro_bias = !parsed->has("no-gyro-bias");
     const auto truth = parsed->get("truth");
     if (!imu_sim::io::check_distinct({}, {*output, truth.value_or("")}, error)) {
         return parser.failure(error);

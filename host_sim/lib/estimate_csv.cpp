@@ -187,7 +187,7 @@ bool read_estimate_csv(const std::string& path, EstimateFile& out, std::string& 
 std::optional<EstimateWriter>
 EstimateWriter::open(const std::string& path, std::string& error,
                      const std::vector<std::pair<std::string, std::string>>& comments,
-                     bool with_moving) {
+                     bool with_moving, bool with_gyro_bias) {
     auto out = io::Output::open(path, error);
     if (!out) {
         return std::nullopt;
@@ -197,15 +197,29 @@ EstimateWriter::open(const std::string& path, std::string& error,
         writer.add_comment(key, value);
     }
     writer.with_moving_ = with_moving;
-    writer.pending_ += with_moving ? "t_s,qw,qx,qy,qz,moving\n" : "t_s,qw,qx,qy,qz\n";
+    writer.with_gyro_bias_ = with_gyro_bias;
+    writer.pending_ += with_moving ? "t_s,qw,qx,qy,qz,moving" : "t_s,qw,qx,qy,qz";
+    writer.pending_ +=
+        with_gyro_bias ? ",gyro_bias_x_rad_s,gyro_bias_y_rad_s,gyro_bias_z_rad_s\n" : "\n";
     writer.last_flush_ms_ = now_ms();
     return writer;
 }
 
-bool EstimateWriter::add(const EstimateRow& row, bool moving) {
+bool EstimateWriter::add(const EstimateRow& row, bool moving,
+                         const std::array<double, 3>& gyro_bias_rad_s) {
     append_row(pending_, row);
     if (with_moving_) {
         pending_.insert(pending_.size() - 1, moving ? ",1" : ",0");
+    }
+    if (with_gyro_bias_) {
+        pending_.pop_back(); // the row's '\n'
+        for (const double b : gyro_bias_rad_s) {
+            char field[40];
+            const int n = std::snprintf(field, sizeof field, ",%.17g", b);
+            pending_.append(field,
+                            n > 0 ? std::min(static_cast<std::size_t>(n), sizeof field - 1) : 0U);
+        }
+        pending_ += '\n';
     }
     ++rows_;
     if (pending_.size() >= (std::size_t{1} << 16)) {
@@ -254,15 +268,14 @@ bool write_estimate_csv(const std::string& path, const std::vector<EstimateRow>&
     return writer->commit(error);
 }
 
-bool write_truth_csv(const std::string& path, const std::vector<EstimateRow>& rows,
-                     const std::vector<bool>& moving, std::string& error,
+bool write_truth_csv(const std::string& path, const std::vector<TruthRow>& rows, std::string& error,
                      const Comments& comments) {
-    auto writer = EstimateWriter::open(path, error, comments, true);
+    auto writer = EstimateWriter::open(path, error, comments, true, true);
     if (!writer) {
         return false;
     }
-    for (std::size_t i = 0; i < rows.size(); ++i) {
-        writer->add(rows[i], i < moving.size() && moving[i]);
+    for (const TruthRow& row : rows) {
+        writer->add(row.estimate, row.moving, row.gyro_bias_rad_s);
     }
     return writer->commit(error);
 }

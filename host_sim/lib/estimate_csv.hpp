@@ -6,6 +6,7 @@
 // One reader with one set of checks serves eval, plot and the truth loader; one writer serves
 // replay, qemu, decode and gen --truth (through io::Output: "-" is standard output, files are
 // replaced atomically).
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -41,14 +42,18 @@ bool read_estimate_csv(const std::string& path, EstimateFile& out, std::string& 
 class EstimateWriter {
   public:
     /// Opens `path` (io::Output) and writes the header, with `# key: value` lines first.
+    /// with_gyro_bias (gen --truth) adds the columns gyro_bias_x_rad_s, _y_, _z_ after moving:
+    /// the sensor model's true gyro bias at each row (readers ignore them).
     static std::optional<EstimateWriter>
     open(const std::string& path, std::string& error,
          const std::vector<std::pair<std::string, std::string>>& comments = {},
-         bool with_moving = false);
+         bool with_moving = false, bool with_gyro_bias = false);
 
     /// Appends one row (t_s with 6 decimals, the quaternion with 17 significant digits; the
-    /// moving flag only when the writer was opened with_moving).
-    bool add(const EstimateRow& row, bool moving = true);
+    /// moving flag only when the writer was opened with_moving, the gyro bias only when opened
+    /// with_gyro_bias, 17 significant digits).
+    bool add(const EstimateRow& row, bool moving = true,
+             const std::array<double, 3>& gyro_bias_rad_s = {});
     /// Appends a `# key: value` line after the rows so far (a digest known only at the end).
     void add_comment(const std::string& key, const std::string& value);
     /// Flushes now when the output is interactive or 100 ms have passed since the last flush.
@@ -66,6 +71,7 @@ class EstimateWriter {
     std::uint64_t rows_ = 0;
     std::int64_t last_flush_ms_ = 0;
     bool with_moving_ = false;
+    bool with_gyro_bias_ = false;
 };
 
 using Comments = std::vector<std::pair<std::string, std::string>>;
@@ -73,9 +79,14 @@ using Comments = std::vector<std::pair<std::string, std::string>>;
 /// Writes all rows at once (replay, qemu). False with `error` on failure.
 bool write_estimate_csv(const std::string& path, const std::vector<EstimateRow>& rows,
                         std::string& error, const Comments& comments = {});
-/// The same with a `moving` column (`gen --truth`): `moving` has one flag per row.
-bool write_truth_csv(const std::string& path, const std::vector<EstimateRow>& rows,
-                     const std::vector<bool>& moving, std::string& error,
+/// One row of `gen --truth`: the true orientation, whether it is scored, the true gyro bias.
+struct TruthRow {
+    EstimateRow estimate{};
+    bool moving = true;
+    std::array<double, 3> gyro_bias_rad_s{};
+};
+/// The same with the `moving` and gyro bias columns (`gen --truth`).
+bool write_truth_csv(const std::string& path, const std::vector<TruthRow>& rows, std::string& error,
                      const Comments& comments = {});
 
 } // namespace imu_sim

@@ -26,6 +26,8 @@ class Generator {
     [[nodiscard]] std::size_t count() const { return count_; }
     /// The next row; false after the last.
     bool next(SampleRow& row);
+    /// The sensor model's true gyro bias at the row next() returned last, rad/s.
+    [[nodiscard]] fusion::Vec3<double> gyro_bias_rad_s() const { return model_.gyro_bias_rad_s(); }
 
   private:
     Generator(const ScenarioOptions& scenario, const SensorModelConfig& sensor,

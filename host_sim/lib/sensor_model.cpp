@@ -74,7 +74,9 @@ RawSample SensorModel::sample(const MotionState& state, double t_s) {
     }
     const double temp_offset_dps = c.ideal ? 0.0 : c.gyro_bias_tempco_dps_c * (temp_c - 25.0);
     const fusion::Vec3<double> bias_dps =
-        gyro_bias_dps_ + fusion::Vec3<double>{temp_offset_dps, temp_offset_dps, temp_offset_dps};
+        (gyro_bias_dps_ + fusion::Vec3<double>{temp_offset_dps, temp_offset_dps, temp_offset_dps}) *
+        (c.gyro_bias ? 1.0 : 0.0);
+    last_bias_dps_ = bias_dps;
 
     const fusion::Vec3<double> gyro_dps =
         gyro_matrix_.apply(state.gyro_rad_s * (1.0 / kRad)) + bias_dps + normal3(gyro_sigma_dps);

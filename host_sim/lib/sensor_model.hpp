@@ -30,6 +30,10 @@ struct SensorModelConfig {
     double temp_drift_c_per_min = 0.5; ///< slow warm-up of the die
     double jitter_us = 20.0;           ///< read-time jitter, 1 sigma (the host's timestamps)
     bool ideal = false;                ///< no errors at all but quantisation and saturation
+    /// false: no gyro bias (initial offset, random walk and temperature term all zero), with
+    /// every other error and every random draw unchanged, so that a seed with and without bias
+    /// differs in the bias alone
+    bool gyro_bias = true;
 };
 
 struct RawSample {
@@ -46,8 +50,9 @@ class SensorModel {
     /// The read-time jitter to add to the sample's timestamp, in seconds.
     double jitter_s();
 
-    /// Current true gyro bias, rad/s (for tests of bias estimation).
-    [[nodiscard]] fusion::Vec3<double> gyro_bias_rad_s() const { return gyro_bias_dps_ * kRad; }
+    /// The true gyro bias of the last sample (offset, random walk and temperature term), rad/s:
+    /// what a bias estimator should find (gen --truth writes it).
+    [[nodiscard]] fusion::Vec3<double> gyro_bias_rad_s() const { return last_bias_dps_ * kRad; }
 
   private:
     static constexpr double kRad = fusion::pi_v<double> / 180.0;
@@ -65,6 +70,7 @@ class SensorModel {
     Matrix accel_matrix_{};
     fusion::Vec3<double> gyro_bias_dps_{0, 0, 0};
     fusion::Vec3<double> accel_bias_g_{0, 0, 0};
+    fusion::Vec3<double> last_bias_dps_{0, 0, 0};
     double last_t_s_ = 0.0;
 };
 
