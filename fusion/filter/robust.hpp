@@ -3,11 +3,13 @@
 // classic.hpp) plus switchable parts, each measured on the BROAD trials (docs/filters.md):
 //  1. start from the first accelerometer sample;
 //  2. correction reference = the accelerometer low-pass filtered in an almost-inertial frame: the
-//     filter state r is transported with the bias-corrected gyro as a vector fixed in the
+//     filter states are transported with the bias-corrected gyro as vectors fixed in the
 //     gyro-integrated frame, seen from the sensor (r' = r - dt w x r + dt^2/2 w x (w x r), the
-//     second-order expansion of the rotation), then r += (dt / tau) (a - r). Linear accelerations
-//     average out in that frame while gravity does not (idea: VQF, Laidig & Seel 2023, sec. 3.2,
-//     which filters in the inertial frame; here the same filter expressed in sensor axes);
+//     second-order expansion of the rotation), then low-pass filtered toward a: a second-order
+//     Butterworth (u' = (a - r) / tau, r' = (u - r) / (tau / 2), kept as r and v = u - r) or a
+//     first-order one (r += (dt / tau) (a - r)). Linear accelerations average out in that frame
+//     while gravity does not (idea and filter: VQF, Laidig & Seel 2023, sec. 3.2, which filters in
+//     the inertial frame; here the same filter expressed in sensor axes);
 //  3. the gradient step toward that reference with gain beta, with a start-up ramp;
 //  4. gyro bias: Madgwick's zeta term (report eq. 47-48, w_eps = 2 q* (x) s_hat) and a rest
 //     detector (gyro steady and close to the bias, accelerometer close to the reference) that
@@ -39,6 +41,7 @@ template <class T> class Robust : public FilterBase<T> {
         typename A::Norm2 reject_lo2, reject_hi2; ///< (1 -+ accel_reject_g)^2
         T gyro_limit, recovery_time;              ///< gyro_limit = 0: off
         bool init_from_accel, rest_bias, reject;
+        bool butterworth; ///< second-order reference low-pass (else first order)
     };
     /// Intermediate type of coefficients(): float for T = float, so that configure() at run
     /// time (the `beta` command on the M4F) needs no soft double; double for fixed point, whose
@@ -93,7 +96,8 @@ template <class T> class Robust : public FilterBase<T> {
                 A::from_settings(s.recovery_time_s),
                 s.init_from_accel,
                 s.rest_bias,
-                rj > Real(0)};
+                rj > Real(0),
+                s.accel_butterworth};
     }
 
     /// The default settings' coefficients, computed at compile time (no run-time float for
@@ -110,7 +114,7 @@ template <class T> class Robust : public FilterBase<T> {
     SettingsError configure(const Settings& s) { return apply_settings<Robust>(s, c_); }
     void reset() {
         this->reset_base();
-        bias_ = ref_ = gyro_mean_ = accel_mean_ = Vec3<T>{T(0), T(0), T(0)};
+        bias_ = ref_ = ref_lead_ = gyro_mean_ = accel_mean_ = Vec3<T>{T(0), T(0), T(0)};
         elapsed_ = rest_elapsed_ = recovery_left_ = T(0);
         flags_ = Flags{};
     }
@@ -122,8 +126,10 @@ template <class T> class Robust : public FilterBase<T> {
     /// Fixed-point headroom (Q7.24, |x| < 128): |g| < 64 rad/s, |a| < 32 g by bound_*(),
     /// |bias| < 16 rad/s, dt <= 0.5 s: |w| < 80, w dt / 2 < 20, predicted q < 1 + 3 * 20 = 61.
     /// The transport angle is saturated to 0.5 rad per axis; the second-order rotation keeps
-    /// |r| close to |a| <= 55, so r - theta x r + ... < 94 and a - r < 88; gyro and accel
-    /// deviations in the rest detector stay below 128 (both terms < 64).
+    /// |r| close to |a| <= 55, so r - theta x r + ... < 94 and a - r < 88; the Butterworth's
+    /// v = u - r = (tau / 2) r' stays below a third of the largest input step (its step
+    /// response), |v| < 0.33 * 64 < 22, so v + k (a - r) < 23; gyro and accel deviations in
+    /// the rest detector stay below 128 (both terms < 64).
     UpdateResult update(const Vec3<T>& gyro_rad_s, const Vec3<T>& accel_g, T dt_s) {
         decltype(auto) g = this->bound_gyro(gyro_rad_s);
         decltype(auto) a = this->bound_accel(accel_g);
@@ -165,6 +171,7 @@ template <class T> class Robust : public FilterBase<T> {
             this->q_ = this->from_accel(a.x, a.y, a.z);
         }
         ref_ = a;
+        ref_lead_ = Vec3<T>{T(0), T(0), T(0)};
         gyro_mean_ = g;
         accel_mean_ = a;
         this->initialised_ = true;
@@ -195,16 +202,19 @@ template <class T> class Robust : public FilterBase<T> {
     FUSION_INLINE void update_reference(T wx, T wy, T wz, const Vec3<T>& a, T dt) {
         if (!(c_.inv_accel_tau > T(0)) || flags_.recovering) {
             ref_ = a; // no filtered reference, or its gyro transport was over range
+            ref_lead_ = Vec3<T>{T(0), T(0), T(0)};
             return;
         }
         // Fixed: rad per sample saturated to [-0.5, 0.5) (B = 24 bits of Q24): 143 rad/s at
         // 285 Hz, never reached by a real gyro; it keeps |theta x r| <= 32.
         const Vec3<T> th{A::template bound<24>(wx * dt), A::template bound<24>(wy * dt),
                          A::template bound<24>(wz * dt)};
-        const Vec3<T> c1 = th.cross(ref_);
-        const Vec3<T> c2 = th.cross(c1);
-        ref_ = Vec3<T>{ref_.x - c1.x + A::half(c2.x), ref_.y - c1.y + A::half(c2.y),
-                       ref_.z - c1.z + A::half(c2.z)};
+        transport(ref_, th);
+        if (c_.butterworth) {
+            // Second order here too: the first-order rotation would lengthen v by theta^2 / 2
+            // per sample, which outgrows the filter's damping 2 dt / tau at fast rates.
+            transport(ref_lead_, th);
+        }
         if (c_.reject) {
             const typename A::Norm2 n2 = A::sq3(a.x, a.y, a.z);
             flags_.accel_rejected = n2 < c_.reject_lo2 || c_.reject_hi2 < n2;
@@ -213,8 +223,25 @@ template <class T> class Robust : public FilterBase<T> {
             }
         }
         const T k = dt * c_.inv_accel_tau;
-        ref_ = Vec3<T>{ref_.x + k * (a.x - ref_.x), ref_.y + k * (a.y - ref_.y),
-                       ref_.z + k * (a.z - ref_.z)};
+        if (c_.butterworth) {
+            // 1 / (1 + s tau + s^2 tau^2 / 2): u' = (a - r) / tau, r' = (u - r) / (tau / 2), in
+            // r and v = u - r: u += k (a - r), then r += 2 k (u - r), v = u - r.
+            const Vec3<T> v = ref_lead_ + (a - ref_) * k;
+            const Vec3<T> step = v * (k + k);
+            ref_ += step;
+            ref_lead_ = v - step;
+        } else {
+            ref_ += (a - ref_) * k;
+        }
+    }
+
+    /// v as a vector fixed in the gyro-integrated frame, one step later: v - th x v +
+    /// th x (th x v) / 2 (the rotation by -th to second order).
+    static FUSION_INLINE void transport(Vec3<T>& v, const Vec3<T>& th) {
+        const Vec3<T> c1 = th.cross(v);
+        const Vec3<T> c2 = th.cross(c1);
+        v = Vec3<T>{v.x - c1.x + A::half(c2.x), v.y - c1.y + A::half(c2.y),
+                    v.z - c1.z + A::half(c2.z)};
     }
 
     /// Rest detector and bias update at rest (settings: rest_*).
@@ -255,6 +282,7 @@ template <class T> class Robust : public FilterBase<T> {
     Coefficients c_;
     Vec3<T> bias_{T(0), T(0), T(0)};
     Vec3<T> ref_{T(0), T(0), T(0)};
+    Vec3<T> ref_lead_{T(0), T(0), T(0)}; ///< Butterworth: v = u - r, its first state u
     Vec3<T> gyro_mean_{T(0), T(0), T(0)};
     Vec3<T> accel_mean_{T(0), T(0), T(0)};
     T elapsed_ = T(0), rest_elapsed_ = T(0), recovery_left_ = T(0);

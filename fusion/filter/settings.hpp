@@ -52,6 +52,11 @@ struct RobustSettings {
     /// Time constant of the accelerometer low-pass in the gyro-integrated (almost inertial) frame
     /// (VQF, Laidig & Seel 2023, sec. 3.2): the correction reference. 0 = raw accelerometer.
     float accel_tau_s = 3.0f;
+    /// The reference low-pass's order: true = second-order Butterworth, H = 1 / (1 + s tau +
+    /// s^2 tau^2 / 2) (VQF's accelerometer filter, cutoff sqrt(2) / (2 pi tau)), whose mean delay
+    /// is still tau but which passes far less linear acceleration above the cutoff (1/(w tau)^2
+    /// instead of 1/(w tau)); false = first order, 1 / (1 + s tau).
+    bool accel_butterworth = true;
     /// Start-up ramp: gain falls linearly from startup_gain to beta over startup_time_s.
     float startup_gain = 2.0f;
     float startup_time_s = 3.0f;

@@ -75,6 +75,7 @@ std::vector<Field> fields(fusion::filter::RobustSettings& s) {
             {"init_from_accel", nullptr, &s.init_from_accel},
             {"max_dt_s", &s.max_dt_s, nullptr},
             {"accel_tau_s", &s.accel_tau_s, nullptr},
+            {"accel_butterworth", nullptr, &s.accel_butterworth},
             {"startup_gain", &s.startup_gain, nullptr},
             {"startup_time_s", &s.startup_time_s, nullptr},
             {"zeta", &s.zeta, nullptr},
