@@ -1,6 +1,8 @@
 // The accuracy table on the eight BROAD DEV trials (tests/data/broad/README.md): classic
-// reproduces the README's Madgwick beta = 0.033 figures within 0.1 deg, robust has a mean of at
-// most 0.9 deg and no trial worse than classic, robust-fixed is within 0.02 deg of robust.
+// reproduces the README's Madgwick beta = 0.033 figures within 0.1 deg; robust is no worse than
+// 1.1 times VQF 6D on any trial and beats VQF's mean (0.776 deg; robust is at 0.670, the
+// docs/accuracy.md table, so 0.70 is the regression bound); robust-fixed is within 0.02 deg of
+// robust.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -13,17 +15,19 @@ namespace {
 struct Trial {
     const char* file;
     double classic_readme; ///< "Madgwick beta=0.033" column of the README
+    double vqf_readme;     ///< "VQF 6D" column of the README
 };
 const Trial kTrials[] = {
-    {"broad_02_undisturbed_slow_rotation_B.csv.gz", 0.604},
-    {"broad_08_undisturbed_fast_rotation_with_breaks_A.csv.gz", 2.793},
-    {"broad_15_undisturbed_fast_translation_A.csv.gz", 3.280},
-    {"broad_21_undisturbed_fast_combined.csv.gz", 3.786},
-    {"broad_24_disturbed_tapping_A.csv.gz", 1.306},
-    {"broad_27_disturbed_phone_vibration_B.csv.gz", 3.671},
-    {"broad_12_undisturbed_slow_translation_C.csv.gz", 1.333},
-    {"broad_33_disturbed_attached_magnet_2cm.csv.gz", 1.265},
+    {"broad_02_undisturbed_slow_rotation_B.csv.gz", 0.604, 0.429},
+    {"broad_08_undisturbed_fast_rotation_with_breaks_A.csv.gz", 2.793, 1.764},
+    {"broad_15_undisturbed_fast_translation_A.csv.gz", 3.280, 0.469},
+    {"broad_21_undisturbed_fast_combined.csv.gz", 3.786, 1.716},
+    {"broad_24_disturbed_tapping_A.csv.gz", 1.306, 0.607},
+    {"broad_27_disturbed_phone_vibration_B.csv.gz", 3.671, 0.370},
+    {"broad_12_undisturbed_slow_translation_C.csv.gz", 1.333, 0.255},
+    {"broad_33_disturbed_attached_magnet_2cm.csv.gz", 1.265, 0.599},
 };
+constexpr double kVqfMean = 0.776;
 constexpr double kTrialCount = sizeof(kTrials) / sizeof(kTrials[0]);
 
 double rmse(const imu_sim::SampleFile& f, imu_sim::FilterKind kind) {
@@ -51,12 +55,14 @@ TEST(BroadAccuracy, EightTrialTableMeetsTheTargets) {
         EXPECT_NEAR(classic, t.classic_readme, 0.1) << t.file;
         EXPECT_NEAR(classic_fixed, t.classic_readme, 0.1) << t.file;
         EXPECT_LE(robust, t.classic_readme) << t.file;
+        EXPECT_LE(robust, 1.1 * t.vqf_readme) << t.file;
         EXPECT_NEAR(robust_fixed, robust, 0.02) << t.file;
         robust_sum += robust;
     }
     const double mean = robust_sum / kTrialCount;
-    std::printf("robust mean %.4f deg (VQF 0.776)\n", mean);
-    EXPECT_LE(mean, 0.9);
+    std::printf("robust mean %.4f deg (VQF %.3f)\n", mean, kVqfMean);
+    EXPECT_LT(mean, kVqfMean);
+    EXPECT_LE(mean, 0.70);
 }
 
 TEST(BroadAccuracy, ClassicOnTrial02MatchesTheIndependentFloat64Figure) {

@@ -1,10 +1,13 @@
 // imu-sim gen: motion scenarios and the MPU-6050 sensor model against closed-form truths.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <string>
 
 #include "fusion/axis_angle.hpp"
+#include "fusion/filter/robust.hpp"
 #include "host_sim/lib/generate.hpp"
 
 namespace {
@@ -102,6 +105,68 @@ TEST(Generate, SameSeedReproducesDifferentSeedDiffers) {
     }
     EXPECT_TRUE(all_same);
     EXPECT_TRUE(any_differs);
+}
+
+TEST(Generate, NoGyroBiasChangesTheGyroByTheTrueBiasAndNothingElse) {
+    // The same seed with and without gyro bias: every other error and random draw is the same,
+    // so the accelerometer, temperature and times are identical and the gyro differs by the
+    // model's true bias (within one LSB of quantisation).
+    SensorModelConfig off;
+    off.gyro_bias = false;
+    std::string error;
+    auto with = imu_sim::Generator::create(scenario("smooth", 20.0, 3), SensorModelConfig{}, error);
+    auto without = imu_sim::Generator::create(scenario("smooth", 20.0, 3), off, error);
+    ASSERT_TRUE(with && without);
+    constexpr double kLsbPerRad = 65.5 * 180.0 / kPi; // the default 500 deg/s range
+    imu_sim::SampleRow a{};
+    imu_sim::SampleRow b{};
+    double largest_bias = 0.0;
+    while (with->next(a)) {
+        ASSERT_TRUE(without->next(b));
+        ASSERT_EQ(a.ax, b.ax);
+        ASSERT_EQ(a.az, b.az);
+        ASSERT_EQ(a.temp, b.temp);
+        ASSERT_EQ(std::memcmp(&a.t_s, &b.t_s, sizeof(double)), 0);
+        const fusion::Vec3<double> bias = with->gyro_bias_rad_s();
+        const fusion::Vec3<double> none = without->gyro_bias_rad_s();
+        ASSERT_DOUBLE_EQ(none.x, 0.0);
+        ASSERT_NEAR(a.gx - b.gx, bias.x * kLsbPerRad, 1.0);
+        ASSERT_NEAR(a.gz - b.gz, bias.z * kLsbPerRad, 1.0);
+        largest_bias = std::max(largest_bias, std::fabs(bias.x));
+    }
+    EXPECT_GT(largest_bias, 0.0);
+}
+
+TEST(Generate, RestDetectorLearnsTheModelsTrueGyroBias) {
+    // The realistic sensor (2 deg/s bias, 1 sigma) held still for 10 s: at the end of the rest
+    // the robust filter's bias estimate is the model's true bias (truth columns
+    // gyro_bias_*_rad_s of gen --truth) within 0.1 deg/s on every axis, for seeds 1-5 (the
+    // rest detector engages after 2 s and converges with 2 s; measured worst 0.077 deg/s).
+    constexpr double kDeg = kPi / 180.0;
+    for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+        ScenarioOptions o = scenario("smooth", 10.0, seed);
+        o.rest_s = 10.0;
+        std::string error;
+        auto gen = imu_sim::Generator::create(o, SensorModelConfig{}, error);
+        ASSERT_TRUE(gen) << error;
+        fusion::filter::Robust<float> filter;
+        const double gyro_rad_per_lsb = kDeg / 65.5;
+        const double accel_g_per_lsb = 4.0 / 32768.0;
+        const auto f = [](double v) { return static_cast<float>(v); };
+        imu_sim::SampleRow row{};
+        while (gen->next(row)) {
+            filter.update({f(row.gx * gyro_rad_per_lsb), f(row.gy * gyro_rad_per_lsb),
+                           f(row.gz * gyro_rad_per_lsb)},
+                          {f(row.ax * accel_g_per_lsb), f(row.ay * accel_g_per_lsb),
+                           f(row.az * accel_g_per_lsb)},
+                          0.005f);
+        }
+        const fusion::Vec3<double> truth = gen->gyro_bias_rad_s();
+        const auto& b = filter.bias();
+        EXPECT_NEAR(static_cast<double>(b.x), truth.x, 0.1 * kDeg) << "seed " << seed;
+        EXPECT_NEAR(static_cast<double>(b.y), truth.y, 0.1 * kDeg) << "seed " << seed;
+        EXPECT_NEAR(static_cast<double>(b.z), truth.z, 0.1 * kDeg) << "seed " << seed;
+    }
 }
 
 TEST(Generate, NoiseMatchesTheSpecifiedDensity) {
