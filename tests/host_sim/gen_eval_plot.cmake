@@ -28,3 +28,31 @@ add_test(NAME imu_sim.plot.row_mismatch
                  ${_g}_est.csv -o ${_g}_bad.svg)
 set_tests_properties(imu_sim.plot.row_mismatch PROPERTIES FIXTURES_REQUIRED gen_static_est
                      WILL_FAIL TRUE)
+
+# The plot's panels: a turn about x at 90 deg/s for 10 s is 900 deg of roll, drawn unwrapped
+# (tick labels up to 1000), not wrapped at +-180.
+set(_r ${CMAKE_CURRENT_BINARY_DIR}/plot_rotate_x)
+add_test(NAME imu_sim.plot.setup_rotate_x
+         COMMAND ${CMAKE_COMMAND} -E env sh -c
+                 "$<TARGET_FILE:imu-sim> gen --scenario rotate-x --rate-dps 90 --duration 12 --rest 2 --ideal -o ${_r}.csv --truth ${_r}_truth.csv && $<TARGET_FILE:imu-sim> replay ${_r}.csv -o ${_r}_est.csv")
+set_tests_properties(imu_sim.plot.setup_rotate_x PROPERTIES FIXTURES_SETUP plot_rotate_x)
+add_test(NAME imu_sim.plot.angles_unwrapped
+         COMMAND ${CMAKE_COMMAND} -DIMU_SIM=$<TARGET_FILE:imu-sim> -DCASE=unwrapped -DBASE=${_r}
+                 -P ${CMAKE_CURRENT_LIST_DIR}/plot_check.cmake)
+# Without a truth (a board's capture): the estimate's angles only, no error panels; --quat
+# draws four component panels; --from/--to keep the rows between.
+add_test(NAME imu_sim.plot.without_truth_and_quaternion
+         COMMAND ${CMAKE_COMMAND} -DIMU_SIM=$<TARGET_FILE:imu-sim> -DCASE=no_truth -DBASE=${_r}
+                 -P ${CMAKE_CURRENT_LIST_DIR}/plot_check.cmake)
+set_tests_properties(imu_sim.plot.angles_unwrapped imu_sim.plot.without_truth_and_quaternion
+                     PROPERTIES FIXTURES_REQUIRED plot_rotate_x LABELS "cli;imu_sim")
+# The RMSE in the inclination panel's title is eval's figure (BROAD trial 02, robust).
+add_test(NAME imu_sim.plot.rmse_as_eval
+         COMMAND ${CMAKE_COMMAND} -DIMU_SIM=$<TARGET_FILE:imu-sim> -DCASE=rmse
+                 -DBASE=${CMAKE_CURRENT_BINARY_DIR}/plot_trial02
+                 -DTRIAL=${TEST_DATA_DIR}/broad/broad_02_undisturbed_slow_rotation_B.csv.gz
+                 -P ${CMAKE_CURRENT_LIST_DIR}/plot_check.cmake)
+add_test(NAME imu_sim.plot.bad_window
+         COMMAND imu-sim plot ${_g}_est.csv --from 5 --to 1 -o ${_g}_bad_window.svg)
+set_tests_properties(imu_sim.plot.bad_window PROPERTIES FIXTURES_REQUIRED gen_static_est
+                     PASS_REGULAR_EXPRESSION "--from must be before --to")
