@@ -16,6 +16,6 @@ add_library(firmware_app INTERFACE)
 target_include_directories(firmware_app INTERFACE ${PROJECT_SOURCE_DIR})
 target_link_libraries(firmware_app INTERFACE mpu6050_attitude::protocol mpu6050_attitude::driver)
 
-if(CMAKE_CROSSCOMPILING AND MPU6050_ATTITUDE_BUILD_FIRMWARE)
+if(MPU6050_ATTITUDE_BARE_METAL AND MPU6050_ATTITUDE_BUILD_FIRMWARE)
     add_subdirectory(boards)
 endif()

@@ -17,7 +17,7 @@ target_link_libraries(mpu6050_attitude_hal_assert
 target_link_libraries(mpu6050_attitude_hal INTERFACE mpu6050_attitude_hal_assert)
 
 # Each implementation folder decides for itself whether it builds for the current target.
-foreach(impl host cortex_m stm32 stm32f4 stm32f1 semihosting)
+foreach(impl host linux cortex_m stm32 stm32f4 stm32f1 semihosting)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${impl}/CMakeLists.txt)
         add_subdirectory(${impl})
     endif()

@@ -3,9 +3,11 @@
 //   write(addr7, tx, n)                 S addr+W tx[0..n) P
 //   write_read(addr7, tx, ntx, rx, nrx) S addr+W tx[0..ntx) Sr addr+R rx[0..nrx) (last NACKed) P
 //   recover()                           free a stuck bus (SCL pulses until SDA is released, STOP,
-//                                       peripheral re-init)
+//                                       peripheral re-init); Unsupported where the bus cannot
+//                                       (Linux i2c-dev), never a success that did not happen
 // Every call returns within a bounded time; every failure is one value of the closed I2cError.
-// Implemented by hal/stm32f4/i2c.hpp, hal/stm32f1/i2c.hpp and the host buses in hal/host.
+// Implemented by hal/stm32f4/i2c.hpp, hal/stm32f1/i2c.hpp, hal/linux/i2c_dev.hpp and the host
+// buses in hal/host.
 #include <cstddef>
 #include <cstdint>
 #include <type_traits>
@@ -21,12 +23,14 @@ enum class I2cError : std::uint8_t {
     Timeout,         ///< an event did not come within its bound (clock stretching too long, ...)
     BusBusy,         ///< the bus is busy or stuck (SDA or SCL held low) before or during a transfer
     ArbitrationLost, ///< another master won the bus
+    Unsupported,     ///< the bus cannot do this (recovery over Linux i2c-dev, a transfer the
+                     ///< adapter refuses); nothing was done on the wire
 };
 
-inline constexpr std::size_t kI2cErrorCount = 5;
+inline constexpr std::size_t kI2cErrorCount = 6;
 
 /// Short stable name for messages and trace files: "addr_nack", "data_nack", "timeout",
-/// "bus_busy", "arb_lost".
+/// "bus_busy", "arb_lost", "unsupported".
 constexpr const char* to_string(I2cError e) {
     switch (e) {
     case I2cError::AddressNack: return "addr_nack";
@@ -34,6 +38,7 @@ constexpr const char* to_string(I2cError e) {
     case I2cError::Timeout: return "timeout";
     case I2cError::BusBusy: return "bus_busy";
     case I2cError::ArbitrationLost: return "arb_lost";
+    case I2cError::Unsupported: return "unsupported";
     }
     return "unknown";
 }

@@ -14,6 +14,8 @@ endif()
 if(TARGET firmware_app)
     target_link_libraries(imu_sim_lib PUBLIC firmware_app)
 endif()
+# `imu-sim live`: the application over i2c-dev (hal/linux, Linux only).
+target_link_libraries(imu_sim_lib PUBLIC mpu6050_attitude::hal_linux)
 
 file(GLOB imu_sim_cmd_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)
 add_executable(imu-sim main.cpp ${imu_sim_cmd_sources})

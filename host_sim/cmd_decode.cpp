@@ -5,7 +5,6 @@
 // Ctrl-C (SIGINT), SIGTERM and SIGHUP end the run like the end of the input: every row decoded
 // so far is kept, the summary is printed, and the exit status is 0.
 #include <atomic>
-#include <csignal>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -16,26 +15,9 @@
 #include "host_sim/lib/estimate_csv.hpp"
 #include "host_sim/lib/file_io.hpp"
 #include "host_sim/lib/serial_port.hpp"
+#include "host_sim/lib/stop_signals.hpp"
 
 namespace {
-
-std::atomic<bool> g_stop{false};
-
-extern "C" void on_stop_signal(int /*signal*/) {
-    g_stop.store(true);
-}
-
-/// SIGINT, SIGTERM and SIGHUP stop reading. No SA_RESTART: a blocked poll() or open() returns
-/// at once with EINTR, and the loop sees the flag.
-void install_stop_signals() {
-    struct sigaction sa {};
-    sa.sa_handler = on_stop_signal;
-    sigemptyset(&sa.sa_mask);
-    sa.sa_flags = 0;
-    for (const int s : {SIGINT, SIGTERM, SIGHUP}) {
-        sigaction(s, &sa, nullptr);
-    }
-}
 
 int run(const std::vector<std::string>& args) {
     imu_sim::cli::Parser parser(
@@ -96,6 +78,7 @@ int run(const std::vector<std::string>& args) {
         return parser.failure(error);
     }
     std::FILE* report = writer->to_stdout() ? stderr : stdout;
+    std::atomic<bool>& stop = imu_sim::install_stop_signals();
     options.on_message = [](const std::string& text) {
         std::fprintf(stderr, "device: %s\n", text.c_str());
     };
@@ -103,17 +86,15 @@ int run(const std::vector<std::string>& args) {
     // drop rows while a live stream goes on.
     options.on_row = [&](const imu_sim::EstimateRow& row) {
         if (!writer->add(row)) {
-            g_stop.store(true);
+            stop.store(true);
         }
     };
     options.on_idle = [&]() {
         if (!writer->flush_if_due()) {
-            g_stop.store(true);
+            stop.store(true);
         }
     };
-    g_stop.store(false);
-    options.stop = &g_stop;
-    install_stop_signals();
+    options.stop = &stop;
 
     const auto result = imu_sim::decode::run_decode(options);
     if (!result.error.empty()) {

@@ -69,7 +69,8 @@ constexpr const char* expected_text(Problem p) {
     case Problem::TooManyBytes: return "of at most ";
     case Problem::BadHexDigit: return "as hex digits";
     case Problem::UnknownStatus:
-        return "a status ok, addr_nack, data_nack, timeout, bus_busy, arb_lost or malformed";
+        return "a status ok, addr_nack, data_nack, timeout, bus_busy, arb_lost, unsupported or "
+               "malformed";
     case Problem::WriteWithRead: return "a write with '-' read";
     case Problem::BareReadWithTx: return "'-' written for a bare read";
     case Problem::ReadWithoutTx: return "bytes written before the repeated START";

@@ -13,14 +13,6 @@ namespace {
 /// The replay's clock: the time of the record replayed last, as in the emulated image.
 using Clock = hal::trace::RecordClock<hal::host::ReplayBus>;
 
-/// A byte sink collecting the UART output.
-struct StringSink {
-    std::string bytes;
-    void write(const std::uint8_t* data, std::size_t n) {
-        bytes.append(reinterpret_cast<const char*>(data), n);
-    }
-};
-
 template <class Filters>
 AppReplayResult run(const hal::host::Trace& trace, const std::string& name,
                     const app::AppSettings& settings, app::FilterChoice choice,
@@ -28,7 +20,7 @@ AppReplayResult run(const hal::host::Trace& trace, const std::string& name,
     AppReplayResult out;
     hal::host::ReplayBus bus{hal::host::ReplayBus::Borrow{}, trace.records, name};
     Clock clock{bus};
-    StringSink uart;
+    UartString uart;
     app::AppSettings s = settings;
     s.mode = options.mode;
     if (options.beta) {
@@ -42,7 +34,7 @@ AppReplayResult run(const hal::host::Trace& trace, const std::string& name,
             return out;
         }
     }
-    app::Application<hal::host::ReplayBus, Clock, StringSink, Filters> application{
+    app::Application<hal::host::ReplayBus, Clock, UartString, Filters> application{
         bus, clock, uart, s, Filters::coefficients(s.filters)};
     if (!application.filters().select(choice)) {
         out.error = name + ": filter " + options.filter + " is not available";
@@ -86,37 +78,65 @@ hal::trace::Config trace_config(const hal::host::Trace& trace) {
     return value ? hal::trace::parse_config({value->data(), value->size()}) : hal::trace::Config{};
 }
 
+/// The trace's `@address:` (`0xNN`, 7 bits), if it says one: the sensor's address on the bus
+/// (0x69 with AD0 high, as `imu-sim live --address` records it).
+std::optional<std::uint8_t> trace_address(const hal::host::Trace& trace) {
+    const auto value = trace.meta("address");
+    if (!value || value->size() != 4 || value->compare(0, 2, "0x") != 0) {
+        return std::nullopt;
+    }
+    const auto hex = [](char c) {
+        return c >= '0' && c <= '9'   ? c - '0'
+               : c >= 'a' && c <= 'f' ? c - 'a' + 10
+               : c >= 'A' && c <= 'F' ? c - 'A' + 10
+                                      : -1;
+    };
+    const int hi = hex((*value)[2]);
+    const int lo = hex((*value)[3]);
+    if (hi < 0 || lo < 0 || hi * 16 + lo > hal::kI2cAddressMax) {
+        return std::nullopt;
+    }
+    return static_cast<std::uint8_t>(hi * 16 + lo);
+}
+
 } // namespace
+
+std::optional<app::FilterChoice> app_filter(const std::string& name, std::string& error) {
+    for (auto c : {app::FilterChoice::Classic, app::FilterChoice::Robust,
+                   app::FilterChoice::ClassicFixed, app::FilterChoice::RobustFixed}) {
+        if (name == app::to_string(c)) {
+            return c;
+        }
+    }
+    error = "unknown filter '" + name + "' (classic, robust, classic-fixed, robust-fixed)";
+    return std::nullopt;
+}
+
+bool is_fixed(app::FilterChoice choice) {
+    return choice == app::FilterChoice::ClassicFixed || choice == app::FilterChoice::RobustFixed;
+}
 
 AppReplayResult replay_through_app(const hal::host::Trace& trace, const std::string& name,
                                    const AppReplayOptions& options) {
     const auto config = trace_config(trace);
-    const auto settings =
+    auto settings =
         app::replay_settings(config.gyro_fs_dps, config.accel_fs_g, config.sample_rate_hz);
     AppReplayResult out;
     if (!settings.ok) {
         out.error = name + ": " + settings.error;
         return out;
     }
-    app::FilterChoice choice{};
-    bool known = false;
-    for (auto c : {app::FilterChoice::Classic, app::FilterChoice::Robust,
-                   app::FilterChoice::ClassicFixed, app::FilterChoice::RobustFixed}) {
-        if (options.filter == app::to_string(c)) {
-            choice = c;
-            known = true;
-        }
+    if (const auto address = trace_address(trace)) {
+        settings.settings.sensor.address = *address;
     }
-    if (!known) {
-        out.error = "unknown filter '" + options.filter +
-                    "' (classic, robust, classic-fixed, robust-fixed)";
+    const auto choice = app_filter(options.filter, out.error);
+    if (!choice) {
         return out;
     }
-    const bool fixed =
-        choice == app::FilterChoice::ClassicFixed || choice == app::FilterChoice::RobustFixed;
-    out = fixed ? run<app::FilterBank<fusion::fixed::Q24>>(trace, name, settings.settings, choice,
-                                                           options)
-                : run<app::FilterBank<float>>(trace, name, settings.settings, choice, options);
+    out = is_fixed(*choice) ? run<app::FilterBank<fusion::fixed::Q24>>(trace, name, settings.settings,
+                                                                     *choice, options)
+                          : run<app::FilterBank<float>>(trace, name, settings.settings, *choice,
+                                                        options);
     if (!out.error.empty()) {
         return out;
     }

@@ -32,6 +32,20 @@ struct AppReplayResult {
     std::string error;       ///< non-empty: the replay failed (mismatch, bad trace, ...)
 };
 
+/// The application's filter of a name (classic, robust, classic-fixed, robust-fixed); nullopt
+/// and `error` set for any other name. Shared with `imu-sim live`.
+std::optional<app::FilterChoice> app_filter(const std::string& name, std::string& error);
+/// True for the filters of the Q7.24 bank.
+bool is_fixed(app::FilterChoice choice);
+
+/// A byte sink collecting the application's UART output.
+struct UartString {
+    std::string bytes;
+    void write(const std::uint8_t* data, std::size_t n) {
+        bytes.append(reinterpret_cast<const char*>(data), n);
+    }
+};
+
 /// Replays `trace` through the application. `name` prefixes messages (the trace's path).
 AppReplayResult replay_through_app(const hal::host::Trace& trace, const std::string& name,
                                    const AppReplayOptions& options);

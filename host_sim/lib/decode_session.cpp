@@ -11,64 +11,57 @@
 
 #include "firmware/protocol/binary_frame.hpp"
 #include "host_sim/lib/file_io.hpp"
-#include "host_sim/lib/frame_decoder.hpp"
 #include "host_sim/lib/serial_port.hpp"
-#include "host_sim/lib/text_decoder.hpp"
 
 namespace imu_sim::decode {
 
+StreamDecoder::StreamDecoder(StreamMode mode, DecodeRun& run, const DecodeOptions& options) {
+    DecodeSinks sinks;
+    const auto& on_row = options.on_row;
+    sinks.sample = [&run, on_row](const DecodedSample& s) {
+        const EstimateRow row{static_cast<double>(s.time_us) / 1e6, s.q[0], s.q[1], s.q[2],
+                              s.q[3]};
+        if (on_row) {
+            on_row(row);
+        } else {
+            run.rows.push_back(row);
+        }
+    };
+    sinks.message = options.on_message;
+    if (mode == StreamMode::Binary) {
+        binary_.emplace(std::move(sinks));
+    } else {
+        text_.emplace(std::move(sinks));
+    }
+}
+
+void StreamDecoder::feed(const std::uint8_t* data, std::size_t n) {
+    if (binary_) {
+        binary_->feed(data, n);
+    } else {
+        text_->feed(data, n);
+    }
+}
+
+void StreamDecoder::finish() {
+    if (binary_) {
+        binary_->finish();
+    } else {
+        text_->finish();
+    }
+}
+
+const DecodeStats& StreamDecoder::stats() const {
+    return binary_ ? binary_->stats() : text_->stats();
+}
+
 namespace {
-
-/// The decoder for the chosen mode, handing rows to the options' sink or into a DecodeRun.
-class Session {
-  public:
-    Session(StreamMode mode, DecodeRun& run, const DecodeOptions& options) {
-        DecodeSinks sinks;
-        const auto& on_row = options.on_row;
-        sinks.sample = [&run, on_row](const DecodedSample& s) {
-            const EstimateRow row{static_cast<double>(s.time_us) / 1e6, s.q[0], s.q[1], s.q[2],
-                                  s.q[3]};
-            if (on_row) {
-                on_row(row);
-            } else {
-                run.rows.push_back(row);
-            }
-        };
-        sinks.message = options.on_message;
-        if (mode == StreamMode::Binary) {
-            binary_.emplace(std::move(sinks));
-        } else {
-            text_.emplace(std::move(sinks));
-        }
-    }
-    void feed(const std::uint8_t* data, std::size_t n) {
-        if (binary_) {
-            binary_->feed(data, n);
-        } else {
-            text_->feed(data, n);
-        }
-    }
-    void finish() {
-        if (binary_) {
-            binary_->finish();
-        } else {
-            text_->finish();
-        }
-    }
-    [[nodiscard]] const DecodeStats& stats() const {
-        return binary_ ? binary_->stats() : text_->stats();
-    }
-
-  private:
-    std::optional<BinaryFrameDecoder> binary_;
-    std::optional<TextLineDecoder> text_;
-};
 
 constexpr std::size_t kChunk = 4096;
 constexpr int kPollMs = 50; // bound on how late a stop request or deadline is noticed
 
 /// Why reading should stop now, or nullptr to go on.
-const char* stop_check(const DecodeOptions& o, const Session& session,
+const char* stop_check(const DecodeOptions& o, const StreamDecoder& session,
                        std::chrono::steady_clock::time_point start) {
     if (o.stop != nullptr && o.stop->load()) {
         return "interrupted";
@@ -86,7 +79,7 @@ const char* stop_check(const DecodeOptions& o, const Session& session,
 }
 
 /// Feeds at most what --count still allows, byte by byte only near the limit.
-void feed_limited(Session& session, const DecodeOptions& o, const std::uint8_t* data,
+void feed_limited(StreamDecoder& session, const DecodeOptions& o, const std::uint8_t* data,
                   std::size_t n) {
     if (!o.max_frames) {
         session.feed(data, n);
@@ -97,7 +90,7 @@ void feed_limited(Session& session, const DecodeOptions& o, const std::uint8_t* 
     }
 }
 
-void read_serial(const DecodeOptions& o, Session& session, DecodeRun& run) {
+void read_serial(const DecodeOptions& o, StreamDecoder& session, DecodeRun& run) {
     auto port = SerialPort::open(o.input, o.baud, run.error);
     if (!port) {
         return;
@@ -122,7 +115,7 @@ void read_serial(const DecodeOptions& o, Session& session, DecodeRun& run) {
     }
 }
 
-void read_stream(const DecodeOptions& o, Session& session, DecodeRun& run) {
+void read_stream(const DecodeOptions& o, StreamDecoder& session, DecodeRun& run) {
     const bool use_stdin = o.input == "-";
     const std::string name = use_stdin ? "<stdin>" : o.input;
     // A FIFO's open waits for a writer; Ctrl-C interrupts it (EINTR: no SA_RESTART).
@@ -166,7 +159,7 @@ void read_stream(const DecodeOptions& o, Session& session, DecodeRun& run) {
 
 DecodeRun run_decode(const DecodeOptions& options) {
     DecodeRun run;
-    Session session(options.mode, run, options);
+    StreamDecoder session(options.mode, run, options);
     run.serial = options.input != "-" && is_serial_path(options.input);
     if (run.serial) {
         read_serial(options, session, run);
@@ -185,7 +178,7 @@ DecodeRun decode_bytes(const std::string& bytes, StreamMode mode) {
     if (mode == StreamMode::Binary) {
         run.rows.reserve(bytes.size() / protocol::kSampleFrameSize); // a row per sample frame
     }
-    Session session(mode, run, DecodeOptions{});
+    StreamDecoder session(mode, run, DecodeOptions{});
     session.feed(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size());
     session.finish();
     run.stats = session.stats();

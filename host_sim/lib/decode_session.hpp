@@ -12,6 +12,8 @@
 
 #include "host_sim/lib/decode_types.hpp"
 #include "host_sim/lib/estimate_csv.hpp"
+#include "host_sim/lib/frame_decoder.hpp"
+#include "host_sim/lib/text_decoder.hpp"
 
 namespace imu_sim::decode {
 
@@ -41,6 +43,22 @@ struct DecodeRun {
 };
 
 DecodeRun run_decode(const DecodeOptions& options);
+
+/// The decoder of one mode fed piece by piece: run_decode's, and `imu-sim live`'s over the
+/// application's output as it is made. Rows go to options.on_row when set, else into run.rows;
+/// messages to options.on_message. `run` must outlive the decoder.
+class StreamDecoder {
+  public:
+    StreamDecoder(StreamMode mode, DecodeRun& run, const DecodeOptions& options);
+    void feed(const std::uint8_t* data, std::size_t n);
+    /// End of input: an unterminated last frame or line is decoded if whole.
+    void finish();
+    [[nodiscard]] const DecodeStats& stats() const;
+
+  private:
+    std::optional<BinaryFrameDecoder> binary_;
+    std::optional<TextLineDecoder> text_;
+};
 
 /// Feeds a whole buffer through a decoder of `mode` (tests, and the same path run_decode uses).
 DecodeRun decode_bytes(const std::string& bytes, StreamMode mode);

@@ -7,6 +7,17 @@ target_compile_options(mpu6050_attitude_warnings INTERFACE
     -Wall -Wextra -Wpedantic -Werror -Wconversion -Wsign-conversion -Wshadow -Wcast-align
     $<$<COMPILE_LANGUAGE:CXX>:-Wold-style-cast> -Wfloat-equal -Wundef -Wdouble-promotion)
 
+# Where the code runs: on a bare-metal board (the arm-none-eabi toolchain files set
+# CMAKE_SYSTEM_NAME Generic) or under an operating system: this host, or a Linux board reached by
+# a cross compiler (toolchain/linux-*.cmake). CMAKE_CROSSCOMPILING tells neither: it is true for
+# both cross builds. The board images and their HALs need the first; the host HALs and the
+# tools need the second.
+if(CMAKE_SYSTEM_NAME STREQUAL "Generic")
+    set(MPU6050_ATTITUDE_BARE_METAL TRUE)
+else()
+    set(MPU6050_ATTITUDE_BARE_METAL FALSE)
+endif()
+
 # Bit-identical float results on host and target: no fused multiply-add contraction.
 add_compile_options(-ffp-contract=off)
 
