@@ -13,6 +13,9 @@ packages=(
     # cross toolchain and emulator
     gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib binutils-arm-none-eabi
     qemu-system-arm
+    # Linux on Arm boards (Raspberry Pi), build only: cross compilers and the target's zlib from
+    # Debian's multiarch archive (nlohmann-json3-dev above is header-only and serves all)
+    g++-aarch64-linux-gnu g++-arm-linux-gnueabihf zlib1g-dev:arm64 zlib1g-dev:armhf
     # analysis (clang for fuzzing and sanitizers, clang-tidy, cppcheck, clang-format)
     clang clang-tidy clang-format cppcheck libclang-rt-14-dev
     # cross-checks: the independent accuracy scorer needs numpy; sigrok decodes I2C captures
@@ -33,6 +36,17 @@ if [ "$(id -u)" -ne 0 ]; then
     exit 1
 fi
 export DEBIAN_FRONTEND=noninteractive
+# A package of another architecture (zlib1g-dev:arm64) needs that architecture enabled first.
+for p in "${missing[@]}"; do
+    case "$p" in
+    *:*)
+        arch="${p##*:}"
+        if ! dpkg --print-foreign-architectures | grep -qx "$arch"; then
+            dpkg --add-architecture "$arch"
+        fi
+        ;;
+    esac
+done
 apt-get update -qq
 apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
 echo "setup: done"

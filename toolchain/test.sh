@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The README's test command: installs what is missing, then configures, builds and tests every
 # preset (host unit tests, sanitizers, release build with benchmarks, both real-board images and
-# the emulated images under QEMU, 30 s of every fuzz harness). Stops at the first failing preset.
+# the emulated images under QEMU, 30 s of every fuzz harness, the Arm Linux cross builds). Stops at
+# the first failing preset.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash toolchain/setup.sh
@@ -9,7 +10,8 @@ bash toolchain/setup.sh
 # Firmware first: the host tests compare the host replay with the QEMU replay images.
 presets=(stm32f411-blackpill stm32f103-bluepill
          qemu-netduinoplus2 qemu-stm32vldiscovery qemu-stm32vldiscovery-armv6m
-         host host-sanitize host-release host-fuzz)
+         host host-sanitize host-release host-fuzz
+         linux-aarch64 linux-armhf)
 if [ $# -gt 0 ]; then
     presets=("$@")
 else

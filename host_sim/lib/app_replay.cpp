@@ -133,10 +133,10 @@ AppReplayResult replay_through_app(const hal::host::Trace& trace, const std::str
     if (!choice) {
         return out;
     }
-    out = is_fixed(*choice) ? run<app::FilterBank<fusion::fixed::Q24>>(trace, name, settings.settings,
-                                                                     *choice, options)
-                          : run<app::FilterBank<float>>(trace, name, settings.settings, *choice,
-                                                        options);
+    out = is_fixed(*choice)
+              ? run<app::FilterBank<fusion::fixed::Q24>>(trace, name, settings.settings, *choice,
+                                                         options)
+              : run<app::FilterBank<float>>(trace, name, settings.settings, *choice, options);
     if (!out.error.empty()) {
         return out;
     }

@@ -19,8 +19,7 @@ StreamDecoder::StreamDecoder(StreamMode mode, DecodeRun& run, const DecodeOption
     DecodeSinks sinks;
     const auto& on_row = options.on_row;
     sinks.sample = [&run, on_row](const DecodedSample& s) {
-        const EstimateRow row{static_cast<double>(s.time_us) / 1e6, s.q[0], s.q[1], s.q[2],
-                              s.q[3]};
+        const EstimateRow row{static_cast<double>(s.time_us) / 1e6, s.q[0], s.q[1], s.q[2], s.q[3]};
         if (on_row) {
             on_row(row);
         } else {

@@ -62,10 +62,10 @@ void describe(hal::host::Trace& trace, const app::AppSettings& s, const LiveOpti
     trace.metadata = {
         {"device", "mpu6050"},
         {"address", hex_address(s.sensor.address)},
-        {"config", "gyro_fs_dps=" + std::to_string(mpu6050::gyro_full_scale_dps(s.sensor.gyro_range)) +
-                       " accel_fs_g=" +
-                       std::to_string(mpu6050::accel_full_scale_g(s.sensor.accel_range)) +
-                       " sample_rate_hz=" + std::to_string(s.sensor.sample_rate_hz)},
+        {"config",
+         "gyro_fs_dps=" + std::to_string(mpu6050::gyro_full_scale_dps(s.sensor.gyro_range)) +
+             " accel_fs_g=" + std::to_string(mpu6050::accel_full_scale_g(s.sensor.accel_range)) +
+             " sample_rate_hz=" + std::to_string(s.sensor.sample_rate_hz)},
         {"source", "imu-sim live on " + options.device + ", filter " + options.filter},
     };
 }
@@ -122,7 +122,8 @@ void run(hal::linux_os::I2cDevIo& io, LiveTime& time, const app::AppSettings& se
     const std::uint32_t period = application.period_us();
     std::uint64_t deadline = time.now_us();
     while (out.error.empty()) {
-        if (const char* why = stop_check(options, decoder.stats().frames, time.now_us() - start_us)) {
+        if (const char* why =
+                stop_check(options, decoder.stats().frames, time.now_us() - start_us)) {
             out.stop_reason = why;
             break;
         }
@@ -163,7 +164,8 @@ app::AppSettings live_settings(const LiveOptions& options, std::string& error) {
         options.rate_hz);
     r.settings.sensor.address = options.address;
     r.settings.mode = options.mode;
-    if (!r.ok || !app::is_valid(r.settings) || r.settings.sensor.sample_rate_hz != options.rate_hz) {
+    if (!r.ok || !app::is_valid(r.settings) ||
+        r.settings.sensor.sample_rate_hz != options.rate_hz) {
         error = "the sensor cannot run at --rate " + std::to_string(options.rate_hz) + " Hz";
     }
     return r.settings;

@@ -42,9 +42,9 @@ class LiveTime {
 
 struct LiveOptions {
     std::string device = "/dev/i2c-1"; ///< for the trace's metadata and messages
-    std::uint8_t address = 0x68;        ///< 0x69 with AD0 high
-    std::uint32_t rate_hz = 200;        ///< sample rate (the driver's default)
-    std::string filter = "robust";      ///< classic, robust, classic-fixed, robust-fixed
+    std::uint8_t address = 0x68;       ///< 0x69 with AD0 high
+    std::uint32_t rate_hz = 200;       ///< sample rate (the driver's default)
+    std::string filter = "robust";     ///< classic, robust, classic-fixed, robust-fixed
     /// The protocol between the application and the decoder (as `replay --mode`).
     protocol::OutputMode mode = protocol::OutputMode::Binary;
     std::optional<std::uint64_t> max_samples; ///< stop after this many estimates

@@ -66,8 +66,9 @@ int live_command(const std::vector<std::string>& args, const LiveDevice& device)
          {"address", '\0', "A", "the sensor's address: 0x68 (AD0 low, default) or 0x69"},
          {"rate", '\0', "HZ", "sample rate (default 200)"},
          {"filter", '\0', "NAME", names + " (default robust)"},
-         {"mode", '\0', "MODE", "protocol between application and decoder: binary (default) or "
-                                "text"},
+         {"mode", '\0', "MODE",
+          "protocol between application and decoder: binary (default) or "
+          "text"},
          {"record", '\0', "TRACE", "save the bus traffic as a register trace (imu-sim replay)"},
          {"uart-out", '\0', "FILE", "also keep the application's UART bytes"},
          {"timeout", '\0', "MS", "per-transfer timeout, in 10 ms steps (default 100)"},

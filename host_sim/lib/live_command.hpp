@@ -17,9 +17,8 @@ namespace imu_sim {
 struct LiveDevice {
     /// Opens the bus at `path` with a per-transfer timeout; nullptr and `error` (naming the
     /// path and the reason) when it cannot.
-    std::function<std::unique_ptr<hal::linux_os::I2cDevIo>(const std::string& path,
-                                                           std::uint32_t timeout_ms,
-                                                           std::string& error)>
+    std::function<std::unique_ptr<hal::linux_os::I2cDevIo>(
+        const std::string& path, std::uint32_t timeout_ms, std::string& error)>
         open;
     LiveTime* time = nullptr;
 };

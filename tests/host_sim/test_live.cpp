@@ -67,11 +67,12 @@ imu_sim::AppReplayResult replay_recording(const imu_sim::LiveRun& run, const std
     return imu_sim::replay_through_app(*parsed.trace, "live.trace", options);
 }
 
-void expect_identical(const std::vector<EstimateRow>& live, const std::vector<EstimateRow>& replay) {
+void expect_identical(const std::vector<EstimateRow>& live,
+                      const std::vector<EstimateRow>& replay) {
     ASSERT_EQ(live.size(), replay.size());
     for (std::size_t i = 0; i < live.size(); ++i) {
-        ASSERT_TRUE(same_bits(live[i], replay[i])) << "row " << i << ": live t=" << live[i].t_s
-                                                   << " replay t=" << replay[i].t_s;
+        ASSERT_TRUE(same_bits(live[i], replay[i]))
+            << "row " << i << ": live t=" << live[i].t_s << " replay t=" << replay[i].t_s;
     }
 }
 
@@ -276,9 +277,9 @@ TEST(LiveCommand, CtrlCEndsCleanlyWithEveryRowKept) {
 
 TEST(LiveCommand, NonexistentBusNamesThePathAndErrnoAndExitsOne) {
     ::testing::internal::CaptureStderr();
-    const int rc = imu_sim::live_command(
-        {"--i2c", "/dev/i2c-99", "-o", ::testing::TempDir() + "never.csv"},
-        imu_sim::kernel_device());
+    const int rc =
+        imu_sim::live_command({"--i2c", "/dev/i2c-99", "-o", ::testing::TempDir() + "never.csv"},
+                              imu_sim::kernel_device());
     const std::string err = ::testing::internal::GetCapturedStderr();
     EXPECT_EQ(rc, 1);
     EXPECT_NE(err.find("/dev/i2c-99: cannot open: No such file or directory"), std::string::npos)
@@ -296,9 +297,9 @@ TEST(LiveCommand, UsageErrorsExitTwo) {
     EXPECT_EQ(imu_sim::live_command({"--i2c", "/dev/i2c-1", "-o", "x.csv", "--filter", "nope"},
                                     rig.device),
               2);
-    EXPECT_EQ(imu_sim::live_command({"--i2c", "/dev/i2c-1", "-o", "x.csv", "--rate", "0"},
-                                    rig.device),
-              2);
+    EXPECT_EQ(
+        imu_sim::live_command({"--i2c", "/dev/i2c-1", "-o", "x.csv", "--rate", "0"}, rig.device),
+        2);
     (void)::testing::internal::GetCapturedStderr();
 }
 

@@ -103,17 +103,14 @@ TEST_P(I2cDevErrno, MapsToTheClosedSetAndKeepsTheErrno) {
 
 INSTANTIATE_TEST_SUITE_P(
     FaultCodes, I2cDevErrno,
-    ::testing::Values(ErrnoCase{ENXIO, I2cError::AddressNack},
-                      ErrnoCase{ENODEV, I2cError::AddressNack},
-                      ErrnoCase{EREMOTEIO, I2cError::AddressNack},
-                      ErrnoCase{ETIMEDOUT, I2cError::Timeout}, ErrnoCase{EIO, I2cError::Timeout},
-                      ErrnoCase{EAGAIN, I2cError::ArbitrationLost},
-                      ErrnoCase{EBUSY, I2cError::BusBusy},
-                      ErrnoCase{EOPNOTSUPP, I2cError::Unsupported},
-                      ErrnoCase{EAFNOSUPPORT, I2cError::Unsupported},
-                      ErrnoCase{EINVAL, I2cError::Unsupported},
-                      ErrnoCase{ESHUTDOWN, I2cError::Unsupported},
-                      ErrnoCase{EPROTO, I2cError::Timeout}, ErrnoCase{ENOMEM, I2cError::Timeout}));
+    ::testing::Values(
+        ErrnoCase{ENXIO, I2cError::AddressNack}, ErrnoCase{ENODEV, I2cError::AddressNack},
+        ErrnoCase{EREMOTEIO, I2cError::AddressNack}, ErrnoCase{ETIMEDOUT, I2cError::Timeout},
+        ErrnoCase{EIO, I2cError::Timeout}, ErrnoCase{EAGAIN, I2cError::ArbitrationLost},
+        ErrnoCase{EBUSY, I2cError::BusBusy}, ErrnoCase{EOPNOTSUPP, I2cError::Unsupported},
+        ErrnoCase{EAFNOSUPPORT, I2cError::Unsupported}, ErrnoCase{EINVAL, I2cError::Unsupported},
+        ErrnoCase{ESHUTDOWN, I2cError::Unsupported}, ErrnoCase{EPROTO, I2cError::Timeout},
+        ErrnoCase{ENOMEM, I2cError::Timeout}));
 
 TEST(I2cDevErrnoTable, IsAConstantExpression) {
     static_assert(hal::linux_os::from_errno(ENXIO) == I2cError::AddressNack);
