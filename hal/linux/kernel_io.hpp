@@ -49,7 +49,7 @@ class KernelIo final : public I2cDevIo {
     explicit KernelIo(int fd) : fd_{fd} {}
     KernelIo(const KernelIo&) = delete;
     KernelIo& operator=(const KernelIo&) = delete;
-    ~KernelIo();
+    ~KernelIo() override;
 
     int rdwr(i2c_rdwr_ioctl_data& data) override;
 
