@@ -69,7 +69,8 @@ constexpr const char* expected_text(Problem p) {
     case Problem::TooManyBytes: return "of at most ";
     case Problem::BadHexDigit: return "as hex digits";
     case Problem::UnknownStatus:
-        return "a status ok, addr_nack, data_nack, timeout, bus_busy, arb_lost, unsupported or "
+        // A list, without "or": the QEMU image cuts a message at 120 characters.
+        return "a status ok, addr_nack, data_nack, timeout, bus_busy, arb_lost, unsupported, "
                "malformed";
     case Problem::WriteWithRead: return "a write with '-' read";
     case Problem::BareReadWithTx: return "'-' written for a bare read";

@@ -91,7 +91,7 @@ INSTANTIATE_TEST_SUITE_P(
             "t.trace:2: expected an operation w, wr, r or recover, found 'rw'"},
         Bad{"UnknownStatus", H + "0.0 0x68 wr 75 68 fine\n",
             "t.trace:2: expected a status ok, addr_nack, data_nack, timeout, bus_busy, arb_lost, "
-            "unsupported or malformed, found 'fine'"},
+            "unsupported, malformed, found 'fine'"},
         Bad{"HugeLength", H + "0.0 0x68 wr 74 " + std::string(2 * 4097, 'A') + " ok\n",
             "t.trace:2: expected bytes read of at most 4096 bytes, found 4097 bytes"},
         Bad{"HugeLine", H + std::string(20000, ' ') + "\n",
