@@ -23,12 +23,13 @@ option(MPU6050_ATTITUDE_BUILD_TESTS "Build the host tests (needs the tools)" ${P
 option(MPU6050_ATTITUDE_BUILD_FIRMWARE "Build the board images (cross builds with FIRMWARE_BOARD)"
        ${PROJECT_IS_TOP_LEVEL})
 option(MPU6050_ATTITUDE_INSTALL "Generate the install and package rules" ${PROJECT_IS_TOP_LEVEL})
-if(MPU6050_ATTITUDE_BUILD_TESTS AND NOT MPU6050_ATTITUDE_BUILD_TOOLS AND NOT CMAKE_CROSSCOMPILING)
-    message(FATAL_ERROR "MPU6050_ATTITUDE_BUILD_TESTS needs MPU6050_ATTITUDE_BUILD_TOOLS")
-endif()
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/toolchain/modules)
 include(ProjectOptions)
+if(MPU6050_ATTITUDE_BUILD_TESTS AND NOT MPU6050_ATTITUDE_BUILD_TOOLS AND
+   NOT MPU6050_ATTITUDE_BARE_METAL)
+    message(FATAL_ERROR "MPU6050_ATTITUDE_BUILD_TESTS needs MPU6050_ATTITUDE_BUILD_TOOLS")
+endif()
 
 if(PROJECT_IS_TOP_LEVEL)
     enable_testing()
@@ -39,12 +40,13 @@ add_subdirectory(fusion)
 add_subdirectory(hal)
 add_subdirectory(drivers)
 
-# Board images when cross-compiling; on the host, the host-testable parts and the host app.
+# Board images for a bare-metal target; on a hosted one (a PC, a Raspberry Pi) the host HALs,
+# the host app and the tests.
 add_subdirectory(firmware)
-if(NOT CMAKE_CROSSCOMPILING AND MPU6050_ATTITUDE_BUILD_TOOLS)
+if(NOT MPU6050_ATTITUDE_BARE_METAL AND MPU6050_ATTITUDE_BUILD_TOOLS)
     add_subdirectory(host_sim)
 endif()
-if(NOT CMAKE_CROSSCOMPILING AND MPU6050_ATTITUDE_BUILD_TESTS)
+if(NOT MPU6050_ATTITUDE_BARE_METAL AND MPU6050_ATTITUDE_BUILD_TESTS)
     add_subdirectory(tests)
 endif()
 

@@ -151,7 +151,7 @@ int run(const std::vector<std::string>& args) {
     options.on_message = [](const std::string& text) {
         std::fprintf(stderr, "device: %s\n", text.c_str());
     };
-    std::atomic<bool>& stop = imu_sim::stop_requested();
+    std::atomic<bool>& stop = imu_sim::install_stop_signals();
     // A failed write stops the run (commit() then reports it): a full disk does not silently
     // drop rows while a live stream goes on.
     options.on_sample = [&](const imu_sim::decode::DecodedSample& s, const DecodeStats& stats) {
@@ -167,7 +167,6 @@ int run(const std::vector<std::string>& args) {
         }
     };
     options.stop = &stop;
-    imu_sim::install_stop_signals();
 
     const auto result = imu_sim::decode::run_decode(options);
     status.end();

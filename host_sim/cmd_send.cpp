@@ -49,8 +49,7 @@ int run(const std::vector<std::string>& args) {
         return parser.failure(options.input + ": not a serial port");
     }
     options.commands_only = true;
-    options.stop = &imu_sim::stop_requested();
-    imu_sim::install_stop_signals();
+    options.stop = &imu_sim::install_stop_signals();
     const auto result = imu_sim::decode::run_decode(options);
     int status = 0;
     for (const auto& c : result.commands) {

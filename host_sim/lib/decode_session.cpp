@@ -18,127 +18,114 @@
 namespace imu_sim::decode {
 
 namespace {
+std::size_t held_index(StreamMode m) {
+    return m == StreamMode::Binary ? 0 : 1;
+}
+} // namespace
 
-/// The decoder for the chosen mode (or both, until one recognises the stream: StreamMode::Auto),
-/// handing samples and rows to the options' sinks or into a DecodeRun.
-class Session {
-  public:
-    /// `keep_both` (Auto only): both decoders read everything and every message is passed on at
-    /// once, whichever decoder found it (waiting for a command's reply, which comes in the mode
-    /// the command may have just set).
-    Session(StreamMode mode, DecodeRun& run, const DecodeOptions& options, bool keep_both = false)
-        : run_{run}, options_{options}, keep_both_{keep_both && mode == StreamMode::Auto} {
-        if (mode != StreamMode::Text) {
-            binary_.emplace(sinks(StreamMode::Binary));
-        }
-        if (mode != StreamMode::Binary) {
-            text_.emplace(sinks(StreamMode::Text));
-        }
-        if (mode != StreamMode::Auto) {
-            decided_ = mode;
-        }
+StreamDecoder::StreamDecoder(StreamMode mode, DecodeRun& run, const DecodeOptions& options,
+                             bool keep_both)
+    : run_{run}, options_{options}, keep_both_{keep_both && mode == StreamMode::Auto} {
+    if (mode != StreamMode::Text) {
+        binary_.emplace(sinks(StreamMode::Binary));
     }
-    Session(const Session&) = delete;
-    Session& operator=(const Session&) = delete;
+    if (mode != StreamMode::Binary) {
+        text_.emplace(sinks(StreamMode::Text));
+    }
+    if (mode != StreamMode::Auto) {
+        decided_ = mode;
+    }
+}
 
-    void feed(const std::uint8_t* data, std::size_t n) {
-        if (binary_ && (keep_both_ || decided_ != StreamMode::Text)) {
-            binary_->feed(data, n);
-        }
-        if (text_ && (keep_both_ || decided_ != StreamMode::Binary)) {
-            text_->feed(data, n);
-        }
+void StreamDecoder::feed(const std::uint8_t* data, std::size_t n) {
+    if (binary_ && (keep_both_ || decided_ != StreamMode::Text)) {
+        binary_->feed(data, n);
     }
-    void finish() {
-        if (binary_ && decided_ != StreamMode::Text) {
-            binary_->finish();
-        }
-        if (text_ && decided_ != StreamMode::Binary) {
-            text_->finish();
-        }
-        resolve();
+    if (text_ && (keep_both_ || decided_ != StreamMode::Binary)) {
+        text_->feed(data, n);
     }
-    /// Still undecided: when only one decoder found device messages, the stream is that
-    /// decoder's (a device that sends no samples, e.g. only replies) and its messages are
-    /// passed on.
-    void resolve() {
-        if (decided_ != StreamMode::Auto) {
-            return;
-        }
-        if (!held_[0].empty() && held_[1].empty()) {
-            decide(StreamMode::Binary);
-        } else if (held_[0].empty() && !held_[1].empty()) {
-            decide(StreamMode::Text);
-        }
-    }
-    [[nodiscard]] StreamMode mode() const { return decided_; }
-    [[nodiscard]] const DecodeStats& stats() const {
-        if (decided_ == StreamMode::Text || !binary_) {
-            return text_->stats();
-        }
-        return binary_->stats();
-    }
+}
 
-  private:
-    static std::size_t index(StreamMode m) { return m == StreamMode::Binary ? 0 : 1; }
-
-    DecodeSinks sinks(StreamMode own) {
-        DecodeSinks s;
-        s.sample = [this, own](const DecodedSample& sample) {
-            if (decided_ == StreamMode::Auto) {
-                decide(own);
-            }
-            if (decided_ == own) {
-                deliver(sample);
-            }
-        };
-        s.message = [this, own](const std::string& text) {
-            if (decided_ == own || keep_both_) {
-                if (options_.on_message) {
-                    options_.on_message(text);
-                }
-            } else if (decided_ == StreamMode::Auto) {
-                held_[index(own)].push_back(text);
-            }
-        };
-        return s;
+void StreamDecoder::finish() {
+    if (binary_ && decided_ != StreamMode::Text) {
+        binary_->finish();
     }
-    void decide(StreamMode m) {
-        decided_ = m;
-        for (const std::string& text : held_[index(m)]) {
+    if (text_ && decided_ != StreamMode::Binary) {
+        text_->finish();
+    }
+    resolve();
+}
+
+void StreamDecoder::resolve() {
+    if (decided_ != StreamMode::Auto) {
+        return;
+    }
+    if (!held_[0].empty() && held_[1].empty()) {
+        decide(StreamMode::Binary);
+    } else if (held_[0].empty() && !held_[1].empty()) {
+        decide(StreamMode::Text);
+    }
+}
+
+const DecodeStats& StreamDecoder::stats() const {
+    if (decided_ == StreamMode::Text || !binary_) {
+        return text_->stats();
+    }
+    return binary_->stats();
+}
+
+DecodeSinks StreamDecoder::sinks(StreamMode own) {
+    DecodeSinks s;
+    s.sample = [this, own](const DecodedSample& sample) {
+        if (decided_ == StreamMode::Auto) {
+            decide(own);
+        }
+        if (decided_ == own) {
+            deliver(sample);
+        }
+    };
+    s.message = [this, own](const std::string& text) {
+        if (decided_ == own || keep_both_) {
             if (options_.on_message) {
                 options_.on_message(text);
             }
+        } else if (decided_ == StreamMode::Auto) {
+            held_[held_index(own)].push_back(text);
         }
-        held_[0].clear();
-        held_[1].clear();
-    }
-    void deliver(const DecodedSample& s) {
-        if (options_.on_sample) {
-            options_.on_sample(s, stats());
-        }
-        const EstimateRow row{static_cast<double>(s.time_us) / 1e6, s.q[0], s.q[1], s.q[2], s.q[3]};
-        if (options_.on_row) {
-            options_.on_row(row);
-        } else if (!options_.on_sample) {
-            run_.rows.push_back(row);
-        }
-    }
+    };
+    return s;
+}
 
-    DecodeRun& run_;
-    const DecodeOptions& options_;
-    bool keep_both_;
-    StreamMode decided_ = StreamMode::Auto;
-    std::optional<BinaryFrameDecoder> binary_;
-    std::optional<TextLineDecoder> text_;
-    std::vector<std::string> held_[2]; ///< messages before the mode is known: binary, text
-};
+void StreamDecoder::decide(StreamMode m) {
+    decided_ = m;
+    for (const std::string& text : held_[held_index(m)]) {
+        if (options_.on_message) {
+            options_.on_message(text);
+        }
+    }
+    held_[0].clear();
+    held_[1].clear();
+}
+
+void StreamDecoder::deliver(const DecodedSample& s) {
+    if (options_.on_sample) {
+        options_.on_sample(s, stats());
+    }
+    const EstimateRow row{static_cast<double>(s.time_us) / 1e6, s.q[0], s.q[1], s.q[2], s.q[3]};
+    if (options_.on_row) {
+        options_.on_row(row);
+    } else if (!options_.on_sample) {
+        run_.rows.push_back(row);
+    }
+}
+
+namespace {
 
 constexpr std::size_t kChunk = 4096;
 constexpr int kPollMs = 50; // bound on how late a stop request or deadline is noticed
 
 /// Why reading should stop now, or nullptr to go on.
-const char* stop_check(const DecodeOptions& o, const Session& session,
+const char* stop_check(const DecodeOptions& o, const StreamDecoder& session,
                        std::chrono::steady_clock::time_point start) {
     if (o.stop != nullptr && o.stop->load()) {
         return "interrupted";
@@ -156,7 +143,7 @@ const char* stop_check(const DecodeOptions& o, const Session& session,
 }
 
 /// Feeds at most what --count still allows, byte by byte only near the limit.
-void feed_limited(Session& session, const DecodeOptions& o, const std::uint8_t* data,
+void feed_limited(StreamDecoder& session, const DecodeOptions& o, const std::uint8_t* data,
                   std::size_t n) {
     if (!o.max_frames) {
         session.feed(data, n);
@@ -191,7 +178,7 @@ bool send_commands(const DecodeOptions& o, SerialPort& port, DecodeRun& run) {
             }
         };
         DecodeRun scratch;
-        Session session(StreamMode::Auto, scratch, wait, true);
+        StreamDecoder session(StreamMode::Auto, scratch, wait, true);
         const std::string bytes = line + "\r\n";
         std::string error;
         if (!port.write(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size(), 1000,
@@ -219,7 +206,7 @@ bool send_commands(const DecodeOptions& o, SerialPort& port, DecodeRun& run) {
     return true;
 }
 
-void read_serial(const DecodeOptions& o, Session& session, DecodeRun& run) {
+void read_serial(const DecodeOptions& o, StreamDecoder& session, DecodeRun& run) {
     auto port = SerialPort::open(o.input, o.baud, run.error);
     if (!port) {
         return;
@@ -251,7 +238,7 @@ void read_serial(const DecodeOptions& o, Session& session, DecodeRun& run) {
     }
 }
 
-void read_stream(const DecodeOptions& o, Session& session, DecodeRun& run) {
+void read_stream(const DecodeOptions& o, StreamDecoder& session, DecodeRun& run) {
     const bool use_stdin = o.input == "-";
     const std::string name = use_stdin ? "<stdin>" : o.input;
     // A FIFO's open waits for a writer; Ctrl-C interrupts it (EINTR: no SA_RESTART).
@@ -304,7 +291,7 @@ const char* to_string(StreamMode mode) {
 
 DecodeRun run_decode(const DecodeOptions& options) {
     DecodeRun run;
-    Session session(options.mode, run, options);
+    StreamDecoder session(options.mode, run, options);
     run.serial = options.input != "-" && is_serial_path(options.input);
     if (!options.commands.empty() && !run.serial) {
         run.error = options.input + ": commands can only be sent to a serial port";
@@ -328,7 +315,7 @@ DecodeRun decode_bytes(const std::string& bytes, StreamMode mode) {
     if (mode == StreamMode::Binary) {
         run.rows.reserve(bytes.size() / protocol::kSampleFrameSize); // a row per sample frame
     }
-    Session session(mode, run, DecodeOptions{});
+    StreamDecoder session(mode, run, DecodeOptions{});
     session.feed(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size());
     session.finish();
     run.stats = session.stats();

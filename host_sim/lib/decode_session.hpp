@@ -12,6 +12,8 @@
 
 #include "host_sim/lib/decode_types.hpp"
 #include "host_sim/lib/estimate_csv.hpp"
+#include "host_sim/lib/frame_decoder.hpp"
+#include "host_sim/lib/text_decoder.hpp"
 
 namespace imu_sim::decode {
 
@@ -68,6 +70,46 @@ struct DecodeRun {
 };
 
 DecodeRun run_decode(const DecodeOptions& options);
+
+/// The decoder of a stream fed piece by piece: run_decode's, and `imu-sim live`'s over the
+/// application's output as it is made. One mode, or both until one recognises the stream
+/// (StreamMode::Auto, above). Samples go to options.on_sample and rows to options.on_row when
+/// set, else rows into run.rows; messages to options.on_message. `run` and `options` must
+/// outlive the decoder.
+class StreamDecoder {
+  public:
+    /// `keep_both` (Auto only): both decoders read everything and every message is passed on at
+    /// once, whichever decoder found it (waiting for a command's reply, which comes in the mode
+    /// the command may have just set).
+    StreamDecoder(StreamMode mode, DecodeRun& run, const DecodeOptions& options,
+                  bool keep_both = false);
+    StreamDecoder(const StreamDecoder&) = delete;
+    StreamDecoder& operator=(const StreamDecoder&) = delete;
+
+    void feed(const std::uint8_t* data, std::size_t n);
+    /// End of input: an unterminated last frame or line is decoded if whole; then resolve().
+    void finish();
+    /// Still undecided: when only one decoder found device messages, the stream is that
+    /// decoder's (a device that sends no samples, e.g. only replies) and its messages are
+    /// passed on.
+    void resolve();
+    /// The mode decided (Auto while undecided).
+    [[nodiscard]] StreamMode mode() const { return decided_; }
+    [[nodiscard]] const DecodeStats& stats() const;
+
+  private:
+    DecodeSinks sinks(StreamMode own);
+    void decide(StreamMode m);
+    void deliver(const DecodedSample& s);
+
+    DecodeRun& run_;
+    const DecodeOptions& options_;
+    bool keep_both_;
+    StreamMode decided_ = StreamMode::Auto;
+    std::optional<BinaryFrameDecoder> binary_;
+    std::optional<TextLineDecoder> text_;
+    std::vector<std::string> held_[2]; ///< messages before the mode is known: binary, text
+};
 
 /// Feeds a whole buffer through a decoder of `mode` (tests, and the same path run_decode uses).
 DecodeRun decode_bytes(const std::string& bytes, StreamMode mode);

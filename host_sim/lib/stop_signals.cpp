@@ -14,11 +14,7 @@ extern "C" void on_stop_signal(int /*signal*/) {
 
 } // namespace
 
-std::atomic<bool>& stop_requested() {
-    return g_stop;
-}
-
-void install_stop_signals() {
+std::atomic<bool>& install_stop_signals() {
     g_stop.store(false);
     struct sigaction sa {};
     sa.sa_handler = on_stop_signal;
@@ -27,6 +23,7 @@ void install_stop_signals() {
     for (const int s : {SIGINT, SIGTERM, SIGHUP}) {
         sigaction(s, &sa, nullptr);
     }
+    return g_stop;
 }
 
 } // namespace imu_sim

@@ -1,16 +1,14 @@
 #pragma once
-// Ctrl-C for the commands that run until stopped (decode, send): SIGINT, SIGTERM and SIGHUP set
-// one flag that their loops poll, so the run ends like the end of its input, with every row kept
-// and the summary printed.
+// The stop request of the commands that read a live stream (decode, live): SIGINT, SIGTERM and
+// SIGHUP set a flag that the command's loop checks, so the run ends like the end of its input,
+// every row so far kept and the summary printed. No SA_RESTART: a blocked poll() or open()
+// returns at once with EINTR, and the loop sees the flag.
 #include <atomic>
 
 namespace imu_sim {
 
-/// The flag the signals set (cleared by install_stop_signals).
-std::atomic<bool>& stop_requested();
-
-/// Clears the flag and installs the handlers. No SA_RESTART: a blocked poll() or open() returns
-/// at once with EINTR, and the loop sees the flag.
-void install_stop_signals();
+/// The flag, cleared; the three signals set it from now on. The command may set it too (a
+/// failed write stops the run).
+std::atomic<bool>& install_stop_signals();
 
 } // namespace imu_sim
