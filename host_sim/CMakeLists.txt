@@ -34,3 +34,20 @@ add_custom_target(imu_sim_version
     COMMENT "imu-sim version from git")
 add_dependencies(imu-sim imu_sim_version)
 target_include_directories(imu-sim PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+
+# `imu-sim view` serves the viewer page (host_sim/viewer/) from a copy embedded at build time,
+# so an installed imu-sim needs no source tree; a change to a page file rebuilds it.
+file(GLOB_RECURSE viewer_files CONFIGURE_DEPENDS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/viewer
+     ${CMAKE_CURRENT_SOURCE_DIR}/viewer/*)
+list(FILTER viewer_files EXCLUDE REGEX "\\.md$")
+list(SORT viewer_files)
+list(TRANSFORM viewer_files PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/viewer/ OUTPUT_VARIABLE viewer_paths)
+string(REPLACE ";" "|" viewer_list "${viewer_files}")
+set(viewer_assets_cpp ${CMAKE_CURRENT_BINARY_DIR}/generated/viewer_assets.cpp)
+add_custom_command(OUTPUT ${viewer_assets_cpp}
+    COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_CURRENT_SOURCE_DIR}/viewer "-DFILES=${viewer_list}"
+            -DOUT=${viewer_assets_cpp} -DNAMESPACE=imu_sim::viewer
+            -DHEADER=host_sim/viewer_assets.hpp -P ${PROJECT_SOURCE_DIR}/toolchain/embed_files.cmake
+    DEPENDS ${viewer_paths} ${PROJECT_SOURCE_DIR}/toolchain/embed_files.cmake
+    COMMENT "Embedding the viewer page (host_sim/viewer) in imu-sim" VERBATIM)
+target_sources(imu-sim PRIVATE ${viewer_assets_cpp})
