@@ -51,3 +51,5 @@ add_custom_command(OUTPUT ${viewer_assets_cpp}
     DEPENDS ${viewer_paths} ${PROJECT_SOURCE_DIR}/toolchain/embed_files.cmake
     COMMENT "Embedding the viewer page (host_sim/viewer) in imu-sim" VERBATIM)
 target_sources(imu-sim PRIVATE ${viewer_assets_cpp})
+find_package(Threads REQUIRED) # view decodes a live port on a thread of its own
+target_link_libraries(imu-sim PRIVATE Threads::Threads)

@@ -5,6 +5,7 @@
 // CAPTURE (a regular file) it is decoded once and replayed to each page that connects, paced
 // by the device's time (--speed). With neither, only the page is served (it reads a board over
 // Web Serial itself, or a capture dropped on it). Ctrl-C ends it with exit status 0.
+#include <pthread.h>
 #include <sys/stat.h>
 
 #include <algorithm>
@@ -12,8 +13,13 @@
 #include <chrono>
 #include <csignal>
 #include <cstdio>
+#include <deque>
 #include <map>
+#include <memory>
+#include <mutex>
 #include <string>
+#include <thread>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -124,13 +130,34 @@ int serve_capture(imu_sim::http::Server& server, const Settings& s,
     return 0;
 }
 
-/// A PORT: decoded live, each row sent to every client as it comes; the page stays served
-/// after the input ends, until Ctrl-C.
+/// What the decoding thread hands to the serving thread: events in order, then the run.
+struct LiveQueue {
+    std::mutex mutex;
+    std::deque<std::pair<const char*, std::string>> events;
+    bool done = false;
+    imu_sim::decode::DecodeRun run;
+};
+
+/// At most this many events wait for the serving thread (it takes them every 10 ms).
+constexpr std::size_t kMaxQueuedEvents = 100'000;
+
+/// A PORT: decoded live on a thread of its own (opening a FIFO waits for its writer, a port
+/// may block), each row sent to every client as it comes; the page stays served after the
+/// input ends, until Ctrl-C. The signals go to the decoding thread while it runs, so that
+/// Ctrl-C interrupts its open() or read() as it does in imu-sim decode.
 int serve_live(imu_sim::http::Server& server, const imu_sim::cli::Parser& parser,
                const Settings& s, Clock::time_point start) {
     const std::string hello = hello_json(s.input, s.mode, true, 0);
     server.on_subscribe = [&](imu_sim::http::Server::ClientId id) {
         (void)server.send_event(id, "hello", hello);
+    };
+    auto queue = std::make_shared<LiveQueue>();
+    const auto push = [queue](const char* name, std::string data) {
+        const std::lock_guard<std::mutex> lock(queue->mutex);
+        if (queue->events.size() == kMaxQueuedEvents) {
+            queue->events.pop_front();
+        }
+        queue->events.emplace_back(name, std::move(data));
     };
     imu_sim::decode::DecodeOptions options;
     options.input = s.input;
@@ -141,18 +168,45 @@ int serve_live(imu_sim::http::Server& server, const imu_sim::cli::Parser& parser
     if (s.seconds > 0.0) {
         options.max_seconds = s.seconds;
     }
-    options.on_row = [&](const imu_sim::EstimateRow& row) {
-        server.broadcast("row", row_json(row));
+    options.on_row = [push](const imu_sim::EstimateRow& row) { push("row", row_json(row)); };
+    options.on_message = [push](const std::string& text) {
+        push("message", nlohmann::json{{"text", text}}.dump());
     };
-    options.on_message = [&](const std::string& text) {
-        server.broadcast("message", nlohmann::json{{"text", text}}.dump());
-    };
-    options.on_idle = [&]() { server.poll(0); };
-    const imu_sim::decode::DecodeRun run = imu_sim::decode::run_decode(options);
+    std::thread decoder([queue, options]() {
+        imu_sim::decode::DecodeRun run = imu_sim::decode::run_decode(options);
+        const std::lock_guard<std::mutex> lock(queue->mutex);
+        queue->run = std::move(run);
+        queue->done = true;
+    });
+    sigset_t stop_signals;
+    sigemptyset(&stop_signals);
+    for (const int sig : {SIGINT, SIGTERM, SIGHUP}) {
+        sigaddset(&stop_signals, sig);
+    }
+    pthread_sigmask(SIG_BLOCK, &stop_signals, nullptr);
+    bool done = false;
+    while (!done) {
+        server.poll(10);
+        std::deque<std::pair<const char*, std::string>> events;
+        {
+            const std::lock_guard<std::mutex> lock(queue->mutex);
+            events.swap(queue->events);
+            done = queue->done;
+        }
+        for (const auto& [name, data] : events) {
+            server.broadcast(name, data);
+        }
+    }
+    decoder.join();
+    pthread_sigmask(SIG_UNBLOCK, &stop_signals, nullptr);
+    const imu_sim::decode::DecodeRun& run = queue->run;
     server.broadcast("end", end_json(run));
     if (!run.error.empty()) {
         server.poll(50); // the end event, if a page is there to read it
         return parser.failure(run.error);
+    }
+    if (g_stop.load()) {
+        return 0;
     }
     std::printf("view: %s ended (%s): %llu rows; serving the page until Ctrl-C\n",
                 s.input.c_str(), run.stop_reason.c_str(),

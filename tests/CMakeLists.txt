@@ -30,6 +30,10 @@ endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/robustness/CMakeLists.txt)
     add_subdirectory(robustness)
 endif()
+# The viewer page in chromium and imu-sim view (plain host build only: tests/browser says why).
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/browser/CMakeLists.txt)
+    add_subdirectory(browser)
+endif()
 
 # The library used from another project (tests/consumer is that project, not part of this
 # build): installed and found with find_package, through add_subdirectory and through

@@ -17,7 +17,11 @@ packages=(
     clang clang-tidy clang-format cppcheck libclang-rt-14-dev
     # cross-checks: the independent accuracy scorer needs numpy; sigrok decodes I2C captures
     python3 python3-numpy
+    # the viewer page's browser tests (tests/browser): Debian's chromium driven from node
+    chromium nodejs
 )
+# npm comes with Debian's nodejs as the package npm, or inside a nodejs that bundles it.
+command -v npm >/dev/null 2>&1 || packages+=(npm)
 
 missing=()
 for p in "${packages[@]}"; do

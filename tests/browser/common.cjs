@@ -66,6 +66,11 @@ function readEstimateCsv(file) {
     return rows;
 }
 
+/** Runs imu-sim with `args`; throws with its stderr when it fails. */
+function runImuSim(args) {
+    execFileSync(imuSim(), args, { stdio: ["ignore", "ignore", "pipe"] });
+}
+
 /** `imu-sim decode FILE --mode MODE -o CSV`: {rows, stats, summary}. */
 function imuSimDecode(file, mode) {
     const out = file + ".decoded.csv";
@@ -166,6 +171,7 @@ module.exports = {
     imuSim,
     workDir,
     replayToUart,
+    runImuSim,
     parseSummary,
     readEstimateCsv,
     imuSimDecode,
