@@ -55,14 +55,19 @@ std::string row_json(const imu_sim::EstimateRow& r) {
 
 std::string end_json(const imu_sim::decode::DecodeRun& run) {
     const imu_sim::decode::DecodeStats& s = run.stats;
-    const nlohmann::json j = {
-        {"stopped", run.stop_reason},   {"error", run.error},
-        {"frames", s.frames},           {"crc_errors", s.crc_errors},
-        {"malformed", s.malformed},     {"garbage_bytes", s.garbage_bytes},
-        {"gaps", s.gaps},               {"frames_lost", s.frames_lost},
-        {"restarts", s.restarts},       {"time_jumps", s.time_jumps},
-        {"invalid", s.invalid},         {"messages", s.messages},
-        {"first_problem", s.first_problem}};
+    const nlohmann::json j = {{"stopped", run.stop_reason},
+                              {"error", run.error},
+                              {"frames", s.frames},
+                              {"crc_errors", s.crc_errors},
+                              {"malformed", s.malformed},
+                              {"garbage_bytes", s.garbage_bytes},
+                              {"gaps", s.gaps},
+                              {"frames_lost", s.frames_lost},
+                              {"restarts", s.restarts},
+                              {"time_jumps", s.time_jumps},
+                              {"invalid", s.invalid},
+                              {"messages", s.messages},
+                              {"first_problem", s.first_problem}};
     return j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
 }
 
@@ -145,8 +150,8 @@ constexpr std::size_t kMaxQueuedEvents = 100'000;
 /// may block), each row sent to every client as it comes; the page stays served after the
 /// input ends, until Ctrl-C. The signals go to the decoding thread while it runs, so that
 /// Ctrl-C interrupts its open() or read() as it does in imu-sim decode.
-int serve_live(imu_sim::http::Server& server, const imu_sim::cli::Parser& parser,
-               const Settings& s, Clock::time_point start) {
+int serve_live(imu_sim::http::Server& server, const imu_sim::cli::Parser& parser, const Settings& s,
+               Clock::time_point start) {
     const std::string hello = hello_json(s.input, s.mode, true, 0);
     server.on_subscribe = [&](imu_sim::http::Server::ClientId id) {
         (void)server.send_event(id, "hello", hello);
@@ -161,8 +166,8 @@ int serve_live(imu_sim::http::Server& server, const imu_sim::cli::Parser& parser
     };
     imu_sim::decode::DecodeOptions options;
     options.input = s.input;
-    options.mode = s.mode == "text" ? imu_sim::decode::StreamMode::Text
-                                    : imu_sim::decode::StreamMode::Binary;
+    options.mode =
+        s.mode == "text" ? imu_sim::decode::StreamMode::Text : imu_sim::decode::StreamMode::Binary;
     options.baud = s.baud;
     options.stop = &g_stop;
     if (s.seconds > 0.0) {
@@ -208,9 +213,8 @@ int serve_live(imu_sim::http::Server& server, const imu_sim::cli::Parser& parser
     if (g_stop.load()) {
         return 0;
     }
-    std::printf("view: %s ended (%s): %llu rows; serving the page until Ctrl-C\n",
-                s.input.c_str(), run.stop_reason.c_str(),
-                static_cast<unsigned long long>(run.stats.frames));
+    std::printf("view: %s ended (%s): %llu rows; serving the page until Ctrl-C\n", s.input.c_str(),
+                run.stop_reason.c_str(), static_cast<unsigned long long>(run.stats.frames));
     std::fflush(stdout);
     while (!g_stop.load() && !time_is_up(s, start)) {
         server.poll(100);
@@ -222,8 +226,9 @@ int run(const std::vector<std::string>& args) {
     imu_sim::cli::Parser parser(
         "view", "view [PORT|CAPTURE] [--port N] [--listen ADDR] [options]",
         {{"port", '\0', "N", "TCP port to serve on (default 0: any free port)"},
-         {"listen", '\0', "ADDR", "IPv4 address to listen on (default 127.0.0.1: this machine "
-                                  "only)"},
+         {"listen", '\0', "ADDR",
+          "IPv4 address to listen on (default 127.0.0.1: this machine "
+          "only)"},
          {"mode", '\0', "MODE", "binary (COBS frames, default) or text (CSV lines)"},
          {"baud", '\0', "B", "serial baud rate (default 115200)"},
          {"speed", '\0', "X", "CAPTURE replay speed, 0.01..1000 (default 1: real time)"},
@@ -266,7 +271,8 @@ int run(const std::vector<std::string>& args) {
         s.input = parsed->positionals()[0];
     }
     struct stat st {};
-    const bool capture = !s.input.empty() && ::stat(s.input.c_str(), &st) == 0 && S_ISREG(st.st_mode);
+    const bool capture =
+        !s.input.empty() && ::stat(s.input.c_str(), &st) == 0 && S_ISREG(st.st_mode);
     imu_sim::decode::DecodeRun decoded;
     if (capture) {
         imu_sim::decode::DecodeOptions options;
@@ -278,14 +284,15 @@ int run(const std::vector<std::string>& args) {
             return parser.failure(decoded.error);
         }
         if (decoded.rows.empty()) {
-            return parser.failure(s.input + ": no valid " + s.mode + " samples found (wrong --mode?)");
+            return parser.failure(s.input + ": no valid " + s.mode +
+                                  " samples found (wrong --mode?)");
         }
     }
 
     imu_sim::http::Server server;
-    if (!server.open(listen, static_cast<std::uint16_t>(port),
-                     [](const std::string& name) { return imu_sim::viewer::find_file(name); },
-                     error)) {
+    if (!server.open(
+            listen, static_cast<std::uint16_t>(port),
+            [](const std::string& name) { return imu_sim::viewer::find_file(name); }, error)) {
         return parser.failure(error);
     }
     server.enable_events(!s.input.empty());

@@ -69,7 +69,8 @@ std::optional<Request> parse_request(std::string_view head) {
     if (version != "HTTP/1.0" && version != "HTTP/1.1") {
         return std::nullopt;
     }
-    return Request{std::string(line.substr(0, sp1)), std::string(line.substr(sp1 + 1, sp2 - sp1 - 1))};
+    return Request{std::string(line.substr(0, sp1)),
+                   std::string(line.substr(sp1 + 1, sp2 - sp1 - 1))};
 }
 
 Route route(const Request& request) {

@@ -19,11 +19,11 @@ struct Request {
 
 /// What answering a request needs: a status, and for 200 a file name or the event stream.
 struct Route {
-    int status = 404;     ///< 200, 400, 404, 405
-    std::string file;     ///< with status 200 and !events: the page file, e.g. "index.html"
-    bool events = false;  ///< GET /events: the server-sent event stream
-    bool head = false;    ///< HEAD: headers only
-    std::string problem;  ///< for an error status: one line for the response body
+    int status = 404;    ///< 200, 400, 404, 405
+    std::string file;    ///< with status 200 and !events: the page file, e.g. "index.html"
+    bool events = false; ///< GET /events: the server-sent event stream
+    bool head = false;   ///< HEAD: headers only
+    std::string problem; ///< for an error status: one line for the response body
 };
 
 /// Parses `head` (everything before the blank line, CRLF or LF line ends). nullopt when the

@@ -181,8 +181,9 @@ void Server::answer(Connection& c) {
     }
     if (r.events) {
         if (!events_enabled_) {
-            respond(c, 404, "text/plain; charset=utf-8", "no stream: imu-sim view was started "
-                                                          "without a PORT or CAPTURE\n",
+            respond(c, 404, "text/plain; charset=utf-8",
+                    "no stream: imu-sim view was started "
+                    "without a PORT or CAPTURE\n",
                     r.head);
             return;
         }
@@ -218,8 +219,7 @@ void Server::respond(Connection& c, int status, std::string_view type, std::stri
 
 void Server::write_to(Connection& c) {
     while (c.sent < c.out.size()) {
-        const ssize_t n =
-            ::send(c.fd, c.out.data() + c.sent, c.out.size() - c.sent, MSG_NOSIGNAL);
+        const ssize_t n = ::send(c.fd, c.out.data() + c.sent, c.out.size() - c.sent, MSG_NOSIGNAL);
         if (n < 0) {
             if (errno != EAGAIN && errno != EWOULDBLOCK && errno != EINTR) {
                 c.closed = true;
