@@ -46,10 +46,31 @@ constexpr std::size_t kReplayBacklog = 256U << 10U;
 /// A replay waits at most this long between two rows (a device pause, a restart's jump back).
 constexpr double kMaxReplayGapS = 1.0;
 
+imu_sim::decode::StreamMode stream_mode(const std::string& name) {
+    return name == "text"     ? imu_sim::decode::StreamMode::Text
+           : name == "binary" ? imu_sim::decode::StreamMode::Binary
+                              : imu_sim::decode::StreamMode::Auto;
+}
+
 std::string row_json(const imu_sim::EstimateRow& r) {
     char buf[160];
     std::snprintf(buf, sizeof buf, R"({"t_s":%.6f,"q":[%.17g,%.17g,%.17g,%.17g]})", r.t_s, r.qw,
                   r.qx, r.qy, r.qz);
+    return buf;
+}
+
+/// A live row: the sample's own sequence and flags, and the decoder's counters so far.
+std::string sample_json(const imu_sim::decode::DecodedSample& d,
+                        const imu_sim::decode::DecodeStats& s) {
+    char buf[320];
+    std::snprintf(
+        buf, sizeof buf,
+        R"({"t_s":%.6f,"q":[%.17g,%.17g,%.17g,%.17g],"seq":%u,"flags":%u,)"
+        R"("frames":%llu,"crc_errors":%llu,"malformed":%llu,"gaps":%llu})",
+        static_cast<double>(d.time_us) / 1e6, d.q[0], d.q[1], d.q[2], d.q[3],
+        static_cast<unsigned>(d.sequence), static_cast<unsigned>(d.flags),
+        static_cast<unsigned long long>(s.frames), static_cast<unsigned long long>(s.crc_errors),
+        static_cast<unsigned long long>(s.malformed), static_cast<unsigned long long>(s.gaps));
     return buf;
 }
 
@@ -82,7 +103,7 @@ std::string hello_json(const std::string& source, const std::string& mode, bool 
 
 struct Settings {
     std::string input; ///< empty: the page only
-    std::string mode = "binary";
+    std::string mode = "auto";
     unsigned baud = 115200;
     double speed = 1.0;
     double seconds = 0.0; ///< 0: until Ctrl-C
@@ -166,14 +187,16 @@ int serve_live(imu_sim::http::Server& server, const imu_sim::cli::Parser& parser
     };
     imu_sim::decode::DecodeOptions options;
     options.input = s.input;
-    options.mode =
-        s.mode == "text" ? imu_sim::decode::StreamMode::Text : imu_sim::decode::StreamMode::Binary;
+    options.mode = stream_mode(s.mode);
     options.baud = s.baud;
     options.stop = &g_stop;
     if (s.seconds > 0.0) {
         options.max_seconds = s.seconds;
     }
-    options.on_row = [push](const imu_sim::EstimateRow& row) { push("row", row_json(row)); };
+    options.on_sample = [push](const imu_sim::decode::DecodedSample& sample,
+                               const imu_sim::decode::DecodeStats& stats) {
+        push("row", sample_json(sample, stats));
+    };
     options.on_message = [push](const std::string& text) {
         push("message", nlohmann::json{{"text", text}}.dump());
     };
@@ -229,7 +252,7 @@ int run(const std::vector<std::string>& args) {
          {"listen", '\0', "ADDR",
           "IPv4 address to listen on (default 127.0.0.1: this machine "
           "only)"},
-         {"mode", '\0', "MODE", "binary (COBS frames, default) or text (CSV lines)"},
+         {"mode", '\0', "MODE", "auto (default: told from the stream), binary or text"},
          {"baud", '\0', "B", "serial baud rate (default 115200)"},
          {"speed", '\0', "X", "CAPTURE replay speed, 0.01..1000 (default 1: real time)"},
          {"seconds", '\0', "S", "stop after S seconds (default: at Ctrl-C)"}},
@@ -255,7 +278,7 @@ int run(const std::vector<std::string>& args) {
         listen = *parsed->get("listen");
     }
     if (!imu_sim::cli::get_integer(*parsed, "port", port, error, 0, 65535) ||
-        !imu_sim::cli::get_choice(*parsed, "mode", s.mode, {"binary", "text"}, error) ||
+        !imu_sim::cli::get_choice(*parsed, "mode", s.mode, {"auto", "binary", "text"}, error) ||
         !imu_sim::cli::get_integer(*parsed, "baud", baud, error, 1, 4'000'000) ||
         !imu_sim::cli::get_number(*parsed, "speed", s.speed, error, 0.01, 1000.0) ||
         !imu_sim::cli::get_number(*parsed, "seconds", s.seconds, error, 1e-3, 1e9)) {
@@ -277,16 +300,17 @@ int run(const std::vector<std::string>& args) {
     if (capture) {
         imu_sim::decode::DecodeOptions options;
         options.input = s.input;
-        options.mode = s.mode == "text" ? imu_sim::decode::StreamMode::Text
-                                        : imu_sim::decode::StreamMode::Binary;
+        options.mode = stream_mode(s.mode);
         decoded = imu_sim::decode::run_decode(options);
         if (!decoded.error.empty()) {
             return parser.failure(decoded.error);
         }
         if (decoded.rows.empty()) {
-            return parser.failure(s.input + ": no valid " + s.mode +
-                                  " samples found (wrong --mode?)");
+            return parser.failure(s.input + ": no valid " +
+                                  (s.mode == "auto" ? std::string("binary or text") : s.mode) +
+                                  " samples found");
         }
+        s.mode = to_string(decoded.mode); // what the page is told
     }
 
     imu_sim::http::Server server;

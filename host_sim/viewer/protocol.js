@@ -15,7 +15,7 @@ const kSamplePayloadSize = 28;
 const kCrcSize = 2;
 const kMaxDecodedFrame = 1 + 200 + kCrcSize; // the longest message frame
 const kMaxSegment = kMaxDecodedFrame + Math.floor(kMaxDecodedFrame / 254) + 1; // COBS-encoded
-const kSampleEncoded = kSamplePayloadSize + 1; // one COBS code byte, no delimiter
+const kMinEncoded = 4; // a COBS code byte, the header and the CRC
 const kQ30One = 1073741824; // 2^30
 const kQuatOutOfRange = 0x20;
 const kBinaryNormTolerance = 1e-4;
@@ -259,6 +259,18 @@ function loadLe32(p, i) {
     return (p[i] | (p[i + 1] << 8) | (p[i + 2] << 16) | (p[i + 3] << 24)) >>> 0;
 }
 
+/** True when the COBS code bytes from `start` lead exactly to `end`: a frame could start here. */
+function cobsChainEndsAt(bytes, start, end) {
+    let i = start;
+    while (i < end) {
+        if (bytes[i] === 0) {
+            return false;
+        }
+        i += bytes[i];
+    }
+    return i === end;
+}
+
 /**
  * Binary mode: bytes in chunks of any size, split on 0x00, COBS-decoded and checked; valid
  * samples go to sinks.sample({sequence, time_us, q: [w, x, y, z], flags}) and message frames to
@@ -269,8 +281,8 @@ export class BinaryDecoder {
         this.sinks = sinks;
         this.stats = newStats();
         this.timeline = new SampleTimeline();
-        this.segment = new Uint8Array(kMaxSegment);
-        this.kept = 0; // bytes of this segment kept in `segment` (at most kMaxSegment)
+        this.segment = new Uint8Array(2 * kMaxSegment);
+        this.kept = 0; // bytes of this segment kept in `segment` (at most 2 kMaxSegment)
         this.segmentBytes = 0; // bytes in this segment
         this.decoded = new Uint8Array(kMaxDecodedFrame);
         this.offset = 0; // bytes fed so far
@@ -307,12 +319,12 @@ export class BinaryDecoder {
 
     append(data, from, n) {
         while (n > 0) {
-            if (this.kept === kMaxSegment) {
-                // Too long for any frame: keep only the tail a sample frame could still end in.
-                this.segment.copyWithin(0, kMaxSegment - (kSampleEncoded - 1), kMaxSegment);
-                this.kept = kSampleEncoded - 1;
+            if (this.kept === 2 * kMaxSegment) {
+                // Too long for any frame: keep only the tail any frame could still end in.
+                this.segment.copyWithin(0, kMaxSegment, 2 * kMaxSegment);
+                this.kept = kMaxSegment;
             }
-            const take = Math.min(n, kMaxSegment - this.kept);
+            const take = Math.min(n, 2 * kMaxSegment - this.kept);
             this.segment.set(data.subarray(from, from + take), this.kept);
             this.kept += take;
             this.segmentBytes += take;
@@ -332,12 +344,21 @@ export class BinaryDecoder {
         if (n <= kMaxSegment) {
             problem = this.tryFrame(0, n, crc);
         }
-        if (problem !== null && n > kSampleEncoded) {
-            const tailCrc = { error: false };
-            if (this.tryFrame(this.kept - kSampleEncoded, kSampleEncoded, tailCrc) === null) {
-                this.stats.garbage_bytes += n - kSampleEncoded; // junk glued in front of a frame
-                this.kept = 0;
-                return;
+        if (problem !== null) {
+            // Junk glued in front of a good frame (noise, boot text, a switch from text mode):
+            // the longest tail that is a whole COBS chain and a valid frame is that frame.
+            const size = this.kept;
+            const first = size > kMaxSegment ? size - kMaxSegment : 1;
+            for (let p = first; p + kMinEncoded <= size; ++p) {
+                const tailCrc = { error: false };
+                if (
+                    cobsChainEndsAt(this.segment, p, size) &&
+                    this.tryFrame(p, size - p, tailCrc) === null
+                ) {
+                    this.stats.garbage_bytes += n - (size - p);
+                    this.kept = 0;
+                    return;
+                }
             }
         }
         this.kept = 0;
@@ -484,8 +505,10 @@ export class TextDecoder {
     feed(data) {
         for (let i = 0; i < data.length; ++i, ++this.offset) {
             const c = data[i];
-            if (c === 0x0a) {
-                this.lineDone(!this.synced);
+            if (c === 0x0a || c === 0x00) {
+                // 0x00 never occurs in text but ends every binary frame: what comes before it is
+                // used if whole, else garbage, and a switch from binary to text resyncs at once.
+                this.lineDone(c === 0x00 || !this.synced);
                 this.synced = true;
                 this.lineStart = this.offset + 1;
                 continue;

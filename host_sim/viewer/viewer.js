@@ -376,8 +376,15 @@ function startStream() {
     });
     events.addEventListener("row", (e) => {
         const r = JSON.parse(e.data);
-        pushLiveRow({ sequence: null, t_s: r.t_s, q: r.q, flags: null });
-        state.stats.frames = state.rows.length;
+        // A live source's rows carry the sample's sequence and flags and the counters so far;
+        // a replayed capture's only the time and the quaternion.
+        pushLiveRow({ sequence: r.seq ?? null, t_s: r.t_s, q: r.q, flags: r.flags ?? null });
+        state.stats.frames = r.frames ?? state.rows.length;
+        for (const key of ["crc_errors", "malformed", "gaps"]) {
+            if (r[key] !== undefined) {
+                state.stats[key] = r[key];
+            }
+        }
     });
     events.addEventListener("message", (e) => logMessage(`device: ${JSON.parse(e.data).text}`));
     events.addEventListener("end", (e) => {
