@@ -47,8 +47,8 @@ class StatusLine {
         const double rate = static_cast<double>(rows_ - rows_at_last_) / dt;
         std::fprintf(stderr, "\r%llu rows  %.1f rows/s  crc errors %llu  gaps %llu  flags 0x%02X ",
                      static_cast<unsigned long long>(rows_), rate,
-                     static_cast<unsigned long long>(stats_ ? stats_->crc_errors : 0),
-                     static_cast<unsigned long long>(stats_ ? stats_->gaps : 0), flags_);
+                     static_cast<unsigned long long>(stats_ != nullptr ? stats_->crc_errors : 0),
+                     static_cast<unsigned long long>(stats_ != nullptr ? stats_->gaps : 0), flags_);
         std::fflush(stderr);
         shown_ = true;
         last_ = now;

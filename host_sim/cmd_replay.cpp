@@ -26,7 +26,8 @@ using imu_sim::cli::Parser;
 /// The application path (driver + filter bank + protocol over the host HAL).
 int run_through_app(const Parser& parser, const std::string& in,
                     const imu_sim::FilterOptions& options, protocol::OutputMode mode,
-                    const std::string& output, const std::optional<std::string>& uart_out) {
+                    bool sensor_values, const std::string& output,
+                    const std::optional<std::string>& uart_out) {
     const auto loaded = imu_sim::load_replay_input(in);
     if (!loaded.trace) {
         return parser.failure(loaded.error);
@@ -34,6 +35,7 @@ int run_through_app(const Parser& parser, const std::string& in,
     imu_sim::AppReplayOptions app;
     app.filter = imu_sim::filter_name(options.kind);
     app.mode = mode;
+    app.sensor_values = sensor_values;
     if (isatty(STDERR_FILENO) != 0 && loaded.trace->records.size() > 200'000) {
         app.progress = [](std::size_t done, std::size_t total) {
             const int percent =
@@ -87,6 +89,7 @@ int run(const std::vector<std::string>& args) {
          {"beta", '\0', "B", "gradient gain in rad/s (default: the variant's)"},
          {"mode", '\0', "MODE", "UART protocol: binary (default) or text"},
          {"uart-out", '\0', "FILE", "also keep the application's UART bytes"},
+         {"raw", '\0', "", "the application's sensor-value output on (as `raw on`)"},
          {"direct", '\0', "", "the filter alone on a sample CSV (full precision)"},
          {"set", '\0', "K=V[,K=V]",
           "with --direct: override settings (fusion/filter/settings.hpp)"}},
@@ -139,10 +142,10 @@ int run(const std::vector<std::string>& args) {
         }
         const protocol::OutputMode mode =
             mode_name == "text" ? protocol::OutputMode::Text : protocol::OutputMode::Binary;
-        return run_through_app(parser, in, options, mode, output, uart_out);
+        return run_through_app(parser, in, options, mode, parsed->has("raw"), output, uart_out);
     }
-    if (parsed->has("uart-out") || parsed->has("mode")) {
-        return parser.usage_error("--uart-out and --mode need the application path (drop "
+    if (parsed->has("uart-out") || parsed->has("mode") || parsed->has("raw")) {
+        return parser.usage_error("--uart-out, --mode and --raw need the application path (drop "
                                   "--direct)");
     }
     const auto loaded = imu_sim::load_sample_csv(in);

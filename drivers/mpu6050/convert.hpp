@@ -133,4 +133,17 @@ constexpr float temperature_c_mpu6500(std::int16_t raw) {
     return static_cast<float>(raw) / 333.87f + 21.0f;
 }
 
+/// Die temperature in hundredths of a degree Celsius, rounded, in integers (no float on a core
+/// without an FPU): raw * 100 / 340 + 3653 (MPU-6050), raw * 10000 / 33387 + 2100 (MPU-6500).
+/// The quotient is taken of the magnitude (half away from zero), an unsigned division: the
+/// ARMv6-M images then need no signed-division routine.
+constexpr std::int16_t temperature_cdeg(std::int16_t raw, bool mpu6500) {
+    const std::uint32_t magnitude =
+        static_cast<std::uint32_t>(raw < 0 ? -static_cast<std::int32_t>(raw) : raw);
+    const std::uint32_t num = mpu6500 ? 10000U * magnitude : 100U * magnitude;
+    const std::uint32_t den = mpu6500 ? 33387U : 340U;
+    const auto q = static_cast<std::int32_t>((num + den / 2U) / den);
+    return static_cast<std::int16_t>((raw < 0 ? -q : q) + (mpu6500 ? 2100 : 3653));
+}
+
 } // namespace mpu6050

@@ -50,7 +50,7 @@ template <class Bus, class Clock, class Uart, class Filters> class Application {
     mpu6050::Status step() {
         const mpu6050::Status s = loop_.step();
         if (s.ok() && output_.due()) {
-            output_.send(loop_.output(sequence_++));
+            output_.send(loop_.output(sequence_++), [this] { return loop_.sensor_values(); });
         }
         return s;
     }

@@ -78,6 +78,10 @@ template <class Loop, class Output> class CommandHandler {
                                                            : "beta is fixed in fixed-point builds");
             }
             break;
+        case CommandKind::SetValues:
+            output_.set_values(c.values_enabled);
+            output_.message(c.values_enabled ? "ok: raw on" : "ok: raw off", "");
+            break;
         case CommandKind::SetEuler:
             output_.set_euler(c.euler_enabled, c.euler_sequence, c.euler_convention);
             output_.message(c.euler_enabled ? "ok: euler columns on" : "ok: euler columns off", "");

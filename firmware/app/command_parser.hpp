@@ -90,7 +90,7 @@ inline constexpr CommandWord kCommandWords[] = {
     {"mode", CommandKind::SetMode},     {"rate", CommandKind::SetRateHz},
     {"div", CommandKind::SetDivider},   {"divider", CommandKind::SetDivider},
     {"filter", CommandKind::SetFilter}, {"beta", CommandKind::SetBeta},
-    {"euler", CommandKind::SetEuler},
+    {"euler", CommandKind::SetEuler},   {"raw", CommandKind::SetValues},
 };
 
 /// Commands that take no argument.
@@ -196,6 +196,12 @@ constexpr bool parse_into(const char* line, std::size_t n, Command& c, CommandEr
         }
         c.euler_enabled = true;
         return true;
+    case CommandKind::SetValues:
+        if (token_is(arg, "on") || token_is(arg, "off")) {
+            c.values_enabled = token_is(arg, "on");
+            return true;
+        }
+        return fail(error, CommandError::ExpectedOnOff);
     default: break; // rate / beta: decimal numbers
     }
     const DecimalParse d = parse_decimal(arg.text, arg.n);
@@ -223,7 +229,8 @@ constexpr hal::Result<Command, CommandError> parse_command_line(const char* line
               0,
               false,
               fusion::EulerSequence::ZYX,
-              fusion::EulerConvention::Intrinsic};
+              fusion::EulerConvention::Intrinsic,
+              false};
     CommandError error = CommandError::UnknownCommand;
     if (!detail::parse_into(line, n, c, error)) {
         return hal::Err{error};

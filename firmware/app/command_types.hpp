@@ -20,6 +20,7 @@ enum class CommandKind : std::uint8_t {
     SetFilter,  ///< `filter classic|robust|classic-fixed|robust-fixed`
     SetBeta,    ///< `beta B`: filter gain (decimal >= 0; the filter validates its own range)
     SetEuler,   ///< `euler off|SEQ`: Euler columns in text mode, SEQ e.g. ZYX or zyx
+    SetValues,  ///< `raw on|off`: the sensor values (gyro, accel, temperature) with each sample
 };
 
 /// Longest gyro calibration `cal N` accepts (25 s at 200 Hz; the driver counts in 16 bits).
@@ -39,6 +40,7 @@ struct Command {
     /// upper case intrinsic ("ZYX" = yaw, pitch, roll), lower case extrinsic ("xyz").
     fusion::EulerSequence euler_sequence;
     fusion::EulerConvention euler_convention;
+    bool values_enabled; ///< SetValues
 };
 
 enum class CommandError : std::uint8_t {
@@ -50,6 +52,7 @@ enum class CommandError : std::uint8_t {
     UnknownMode,          ///< not text|binary
     UnknownFilter,        ///< not classic|robust|classic-fixed|robust-fixed
     InvalidEulerSequence, ///< not off or one of the 12 sequences (all upper or all lower case)
+    ExpectedOnOff,        ///< not on|off
     LineTooLong,          ///< the line overflowed the buffer; discarded up to its newline
     NonPrintable,         ///< a control or non-ASCII byte in the line
 };
@@ -65,6 +68,7 @@ constexpr const char* to_string(CommandError e) {
     case CommandError::UnknownMode: return "unknown mode (text|binary)";
     case CommandError::UnknownFilter: return "unknown filter (see help)";
     case CommandError::InvalidEulerSequence: return "invalid euler sequence (see help)";
+    case CommandError::ExpectedOnOff: return "expected on or off";
     case CommandError::LineTooLong: return "line too long";
     case CommandError::NonPrintable: return "non-printable byte in line";
     }
@@ -86,7 +90,7 @@ constexpr const char* to_string(FilterChoice f) {
 inline constexpr const char* kCommandHelp[] = {
     "commands: help status reset cal [N] calibrate [N] mode text|binary rate HZ",
     "div N divider N beta B filter classic|robust|classic-fixed|robust-fixed",
-    "euler off|ZYX|zyx|... (upper intrinsic, lower extrinsic)",
+    "euler off|ZYX|zyx|... (upper intrinsic, lower extrinsic) raw on|off",
 };
 
 } // namespace app

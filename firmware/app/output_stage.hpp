@@ -44,7 +44,8 @@ template <class Uart> class OutputStage {
     /// `period_us`: the sensor's sample period, for the rate the link must carry.
     OutputStage(Uart& uart, const AppSettings& settings, std::uint32_t period_us)
         : uart_{uart}, mode_{settings.mode}, baud_{settings.baud}, text_{settings.text},
-          announce_{settings.announce}, period_us_{period_us} {
+          announce_{settings.announce}, period_us_{period_us}, values_enabled_{
+                                                                   settings.sensor_values} {
         set_divider(settings.divider);
     }
 
@@ -57,15 +58,21 @@ template <class Uart> class OutputStage {
         return false;
     }
 
-    /// Sends a sample in the current mode (text: with the Euler columns when they are on).
-    void send(const protocol::Sample& sample) {
+    /// Sends a sample in the current mode (text: with the Euler columns when they are on; the
+    /// sensor values when they are on, given by `values`, called only then).
+    template <class Values> void send(const protocol::Sample& sample, Values&& values) {
         std::uint8_t bytes[protocol::kMaxOutputBytes];
         protocol::EulerDeg euler{};
         if (euler_enabled_ && mode_ == protocol::OutputMode::Text) {
             euler = protocol::euler_columns(sample, euler_sequence_, euler_convention_);
         }
+        protocol::SensorValues v;
+        if (values_enabled_) {
+            v = values();
+        }
         const std::size_t n =
-            protocol::encode_output(mode_, sample, text_, euler_enabled_ ? &euler : nullptr, bytes);
+            protocol::encode_output(mode_, sample, text_, euler_enabled_ ? &euler : nullptr, bytes,
+                                    values_enabled_ ? &v : nullptr);
         uart_.write(bytes, n);
         ++outputs_;
     }
@@ -88,9 +95,9 @@ template <class Uart> class OutputStage {
     /// Every N-th sample (0 is taken as 1), raised to the least the link can carry.
     void set_divider(std::uint32_t requested) {
         requested_divider_ = requested == 0U ? 1U : requested;
-        divider_ =
-            protocol::choose_divider(requested_divider_, period_us_, baud_,
-                                     protocol::bytes_per_sample(mode_, text_, euler_enabled_));
+        divider_ = protocol::choose_divider(
+            requested_divider_, period_us_, baud_,
+            protocol::bytes_per_sample(mode_, text_, euler_enabled_, values_enabled_));
     }
     /// The divider nearest an output rate in millihertz.
     void set_rate_mhz(std::uint64_t rate_mhz) {
@@ -104,7 +111,14 @@ template <class Uart> class OutputStage {
         set_divider(requested_divider_);
     }
 
+    /// The sensor values with every sample (a type 3 frame, or the value columns).
+    void set_values(bool enabled) {
+        values_enabled_ = enabled;
+        set_divider(requested_divider_);
+    }
+
     [[nodiscard]] protocol::OutputMode mode() const { return mode_; }
+    [[nodiscard]] bool values() const { return values_enabled_; }
     [[nodiscard]] std::uint32_t divider() const { return divider_; }
     [[nodiscard]] std::uint32_t outputs() const { return outputs_; }
 
@@ -120,6 +134,7 @@ template <class Uart> class OutputStage {
     std::uint32_t since_output_ = 0;
     std::uint32_t outputs_ = 0;
     bool euler_enabled_ = false;
+    bool values_enabled_ = false;
     fusion::EulerSequence euler_sequence_ = fusion::EulerSequence::ZYX;
     fusion::EulerConvention euler_convention_ = fusion::EulerConvention::Intrinsic;
 };

@@ -70,6 +70,7 @@ template <class Bus, class Clock, class Filters> class SampleLoop {
         }
         have_last_ = true;
         last_t_us_ = s.t_us;
+        last_ = s;
         (void)filters_.update(s, dt_us);
         ++samples_;
         return {};
@@ -82,6 +83,22 @@ template <class Bus, class Clock, class Filters> class SampleLoop {
             filters_.output(sequence, static_cast<std::uint32_t>(last_t_us_), pending_flags_);
         pending_flags_ = 0;
         return sample;
+    }
+
+    /// The last sample's sensor values (for the sensor-values output), in integers: the driver's
+    /// Q7.24 conversions and the die temperature in centi-degC.
+    [[nodiscard]] protocol::SensorValues sensor_values() const {
+        protocol::SensorValues v;
+        const auto g = last_.gyro_rad_s_q24();
+        const auto a = last_.accel_g_q24();
+        const fusion::fixed::Q24 gyro[3] = {g.x, g.y, g.z};
+        const fusion::fixed::Q24 accel[3] = {a.x, a.y, a.z};
+        for (unsigned i = 0; i < 3U; ++i) {
+            v.gyro_q24[i] = gyro[i].raw();
+            v.accel_q24[i] = accel[i].raw();
+        }
+        v.temp_cdeg = mpu6050::temperature_cdeg(last_.raw.temp, last_.mpu6500);
+        return v;
     }
 
     /// The next sample starts the time line again (nominal dt, no missed samples): after a
@@ -118,6 +135,7 @@ template <class Bus, class Clock, class Filters> class SampleLoop {
     std::uint32_t read_errors_ = 0;
     std::uint32_t missed_ = 0;
     std::uint64_t last_t_us_ = 0;
+    mpu6050::Sample last_{}; ///< the last sample read (its sensor values go out on request)
     bool have_last_ = false;
     std::uint8_t pending_flags_ = 0;
 };

@@ -8,6 +8,9 @@
 //   [26..27] CRC-16/CCITT-FALSE of bytes 0..25, most significant byte first, so the CRC of all
 //            28 bytes is 0 (the non-reflected CRC's zero residue)
 //   message frame (type 2): [1..n] ASCII text (1..kMaxMessageText bytes), then the CRC.
+//   sample frame with sensor values (type 3, 54 bytes): [0..25] as type 1, then
+//   [26..37] gyro x y z int32 Q7.24 rad/s  [38..49] accel x y z int32 Q7.24 g
+//   [50..51] temperature int16 centi-degC  [52..53] CRC of bytes 0..51
 // The encoders are pure functions into a caller's fixed-size buffer; the UART write is separate.
 #include <cstddef>
 #include <cstdint>
@@ -22,6 +25,7 @@ namespace protocol {
 inline constexpr std::uint8_t kProtocolVersion = 1;
 inline constexpr std::uint8_t kFrameTypeSample = 1;
 inline constexpr std::uint8_t kFrameTypeMessage = 2;
+inline constexpr std::uint8_t kFrameTypeSampleValues = 3;
 
 constexpr std::uint8_t frame_header(std::uint8_t type) {
     return static_cast<std::uint8_t>((kProtocolVersion << 4U) | (type & 0x0FU));
@@ -34,6 +38,12 @@ inline constexpr std::size_t kCrcSize = 2;
 inline constexpr std::size_t kSampleFrameSize = cobs_max_encoded_size(kSamplePayloadSize) + 1U;
 static_assert(kSampleFrameSize == 30, "docs/protocol.md documents a 30-byte sample frame");
 
+/// The same with the sensor values (type 3).
+inline constexpr std::size_t kSampleValuesPayloadSize = 54;
+inline constexpr std::size_t kSampleValuesFrameSize =
+    cobs_max_encoded_size(kSampleValuesPayloadSize) + 1U;
+static_assert(kSampleValuesFrameSize == 56, "docs/protocol.md documents a 56-byte frame");
+
 /// Longest message text carried by one message frame (longer text is truncated).
 inline constexpr std::size_t kMaxMessageText = 200;
 inline constexpr std::size_t kMaxMessagePayload = 1U + kMaxMessageText + kCrcSize;
@@ -41,16 +51,35 @@ inline constexpr std::size_t kMaxMessageFrameSize = cobs_max_encoded_size(kMaxMe
 /// Largest decoded frame of any type (a receiver's buffer size).
 inline constexpr std::size_t kMaxDecodedFrame = kMaxMessagePayload;
 
-/// The 28 decoded bytes of a sample frame, CRC included (before COBS).
-constexpr void serialize_sample(const Sample& s, std::uint8_t (&out)[kSamplePayloadSize]) {
-    out[0] = frame_header(kFrameTypeSample);
+namespace detail {
+/// Bytes 0..25 of either sample frame: the header of `type`, then the sample.
+constexpr void serialize_sample_fields(const Sample& s, std::uint8_t type, std::uint8_t* out) {
+    out[0] = frame_header(type);
     store_le32(out + 1, s.sequence);
     store_le32(out + 5, s.time_us);
     for (std::size_t i = 0; i < 4U; ++i) {
         store_le32(out + 9 + 4U * i, s.quat_q30[i]);
     }
     out[25] = s.flags;
+}
+} // namespace detail
+
+/// The 28 decoded bytes of a sample frame, CRC included (before COBS).
+constexpr void serialize_sample(const Sample& s, std::uint8_t (&out)[kSamplePayloadSize]) {
+    detail::serialize_sample_fields(s, kFrameTypeSample, out);
     store_be16(out + 26, crc16_ccitt_false(out, 26));
+}
+
+/// The 54 decoded bytes of a sample frame with the sensor values, CRC included.
+constexpr void serialize_sample_values(const Sample& s, const SensorValues& v,
+                                       std::uint8_t (&out)[kSampleValuesPayloadSize]) {
+    detail::serialize_sample_fields(s, kFrameTypeSampleValues, out);
+    for (std::size_t i = 0; i < 3U; ++i) {
+        store_le32(out + 26 + 4U * i, v.gyro_q24[i]);
+        store_le32(out + 38 + 4U * i, v.accel_q24[i]);
+    }
+    store_le16(out + 50, static_cast<std::uint16_t>(v.temp_cdeg));
+    store_be16(out + 52, crc16_ccitt_false(out, 52));
 }
 
 namespace detail {
@@ -69,6 +98,16 @@ constexpr std::size_t encode_sample_frame_to(const Sample& s, std::uint8_t* out)
     std::uint8_t payload[kSamplePayloadSize] = {};
     serialize_sample(s, payload);
     return frame_payload(payload, kSamplePayloadSize, out, kSampleFrameSize);
+}
+} // namespace detail
+
+namespace detail {
+/// The sample frame with sensor values into any buffer of at least kSampleValuesFrameSize.
+constexpr std::size_t encode_sample_values_frame_to(const Sample& s, const SensorValues& v,
+                                                    std::uint8_t* out) {
+    std::uint8_t payload[kSampleValuesPayloadSize] = {};
+    serialize_sample_values(s, v, payload);
+    return frame_payload(payload, kSampleValuesPayloadSize, out, kSampleValuesFrameSize);
 }
 } // namespace detail
 

@@ -35,16 +35,19 @@ constexpr std::size_t copy_out(const std::uint8_t (&bytes)[N], std::size_t n,
 }
 } // namespace detail
 
-/// Encodes one sample for the wire in `mode`; `euler` (text mode only) may be nullptr.
-/// Returns the number of bytes written to `out`.
+/// Encodes one sample for the wire in `mode`; `euler` (text mode only) may be nullptr, and
+/// `values` (nullptr: none; else a type 3 frame or the value columns). Returns the number of
+/// bytes written to `out`.
 constexpr std::size_t encode_output(OutputMode mode, const Sample& s, const TextOptions& text,
-                                    const EulerDeg* euler, std::uint8_t (&out)[kMaxOutputBytes]) {
+                                    const EulerDeg* euler, std::uint8_t (&out)[kMaxOutputBytes],
+                                    const SensorValues* values = nullptr) {
     if (mode == OutputMode::Binary) {
-        static_assert(kSampleFrameSize <= kMaxOutputBytes, "output buffer too small");
-        return detail::encode_sample_frame_to(s, out);
+        static_assert(kSampleValuesFrameSize <= kMaxOutputBytes, "output buffer too small");
+        return values != nullptr ? detail::encode_sample_values_frame_to(s, *values, out)
+                                 : detail::encode_sample_frame_to(s, out);
     }
     char line[kMaxTextLine] = {};
-    return detail::copy_out(line, encode_text_line(s, text, euler, line), out);
+    return detail::copy_out(line, encode_text_line(s, text, euler, line, values), out);
 }
 
 /// Encodes a reply or status text in `mode`: a message frame (binary) or a '#' line (text).

@@ -15,11 +15,12 @@ namespace protocol {
 inline constexpr std::uint32_t kBitsPerUartByte = 10;
 
 /// Worst-case bytes per output sample in `mode` (binary frames are fixed, text lines bounded).
-constexpr std::uint32_t bytes_per_sample(OutputMode mode, const TextOptions& text,
-                                         bool with_euler) {
-    return mode == OutputMode::Binary
-               ? static_cast<std::uint32_t>(kSampleFrameSize)
-               : static_cast<std::uint32_t>(max_text_line_length(text, with_euler));
+constexpr std::uint32_t bytes_per_sample(OutputMode mode, const TextOptions& text, bool with_euler,
+                                         bool with_values = false) {
+    if (mode == OutputMode::Binary) {
+        return static_cast<std::uint32_t>(with_values ? kSampleValuesFrameSize : kSampleFrameSize);
+    }
+    return static_cast<std::uint32_t>(max_text_line_length(text, with_euler, with_values));
 }
 
 /// Whole frames per second the link carries: floor(baud / (10 * bytes_per_frame)).

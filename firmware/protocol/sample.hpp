@@ -27,6 +27,16 @@ struct Sample {
     std::uint8_t flags;       ///< status:: bits
 };
 
+/// The sensor's values sent with a sample in the sensor-values output (`raw on`): angular rate in
+/// rad/s and specific force in g, as the driver converts them (after the chip's own offset
+/// registers), in Q7.24 (value / 2^24: range +-128, resolution 6e-8), and the die temperature in
+/// hundredths of a degree Celsius.
+struct SensorValues {
+    std::int32_t gyro_q24[3] = {0, 0, 0};  ///< x, y, z, rad/s
+    std::int32_t accel_q24[3] = {0, 0, 0}; ///< x, y, z, g
+    std::int16_t temp_cdeg = 0;            ///< degC * 100
+};
+
 /// Builds a Sample from a quaternion in float or in Q7.24 (the one conversion for both filter
 /// cores): each component through to_q30 (rounded, clamped to +-1); kQuatOutOfRange is added to
 /// `flags` when any component was out of range or not finite.

@@ -10,6 +10,11 @@ constexpr void store_be16(std::uint8_t* out, std::uint16_t v) {
     out[1] = static_cast<std::uint8_t>(v & 0xFFU);
 }
 
+constexpr void store_le16(std::uint8_t* out, std::uint16_t v) {
+    out[0] = static_cast<std::uint8_t>(v & 0xFFU);
+    out[1] = static_cast<std::uint8_t>((v >> 8U) & 0xFFU);
+}
+
 constexpr void store_le32(std::uint8_t* out, std::uint32_t v) {
     for (unsigned i = 0; i < 4U; ++i) {
         out[i] = static_cast<std::uint8_t>((v >> (8U * i)) & 0xFFU);
@@ -27,6 +32,12 @@ constexpr std::uint32_t load_le32(const std::uint8_t* in) {
         v |= static_cast<std::uint32_t>(in[i]) << (8U * i);
     }
     return v;
+}
+
+/// Two little-endian bytes as a two's complement int16.
+constexpr std::int16_t load_le16_signed(const std::uint8_t* in) {
+    const auto u = static_cast<std::int32_t>(in[0] | (in[1] << 8U));
+    return static_cast<std::int16_t>(u < 0x8000 ? u : u - 0x10000);
 }
 
 /// Four little-endian bytes as a two's complement int32 (no implementation-defined conversion).

@@ -23,6 +23,7 @@ AppReplayResult run(const hal::host::Trace& trace, const std::string& name,
     UartString uart;
     app::AppSettings s = settings;
     s.mode = options.mode;
+    s.sensor_values = options.sensor_values;
     if (options.beta) {
         // As the firmware's `beta` command: the float filters take a new gain, the fixed-point
         // ones run with compile-time coefficients.

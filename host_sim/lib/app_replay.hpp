@@ -19,6 +19,7 @@ struct AppReplayOptions {
     std::string filter = "robust"; ///< classic, robust, classic-fixed, robust-fixed
     std::optional<float> beta;     ///< float filters only
     protocol::OutputMode mode = protocol::OutputMode::Binary;
+    bool sensor_values = false; ///< the sensor values with each sample (as `raw on`)
     /// Called now and then with (records replayed, records in the trace); may be empty.
     std::function<void(std::size_t, std::size_t)> progress;
 };

@@ -31,19 +31,32 @@ std::optional<RowWriter> RowWriter::open(const std::string& path, RowFormat form
     if (!out) {
         return std::nullopt;
     }
-    RowWriter writer{std::move(*out), format};
-    if (format == RowFormat::Csv) {
-        writer.out_.add("t_s,qw,qx,qy,qz,seq,flags\n");
-    }
-    return writer;
+    return RowWriter{std::move(*out), format};
 }
 
 bool RowWriter::add(const DecodedSample& s) {
     std::string line;
     if (format_ == RowFormat::Csv) {
+        if (rows_ == 0) {
+            // The columns follow the first sample: with the sensor values when it has them.
+            values_ = s.values.has_value();
+            line = values_ ? "t_s,qw,qx,qy,qz,seq,flags,gx_rad_s,gy_rad_s,gz_rad_s,ax_g,ay_g,az_g,"
+                             "temp_c\n"
+                           : "t_s,qw,qx,qy,qz,seq,flags\n";
+        }
         append_estimate_row(line, EstimateRow{static_cast<double>(s.time_us) / 1e6, s.q[0], s.q[1],
                                               s.q[2], s.q[3]});
         line += ',' + std::to_string(s.sequence) + ',' + std::to_string(s.flags);
+        if (values_) {
+            char v[256] = ",,,,,,,"; // a sample without values: empty cells
+            if (s.values) {
+                const SampleValues& x = *s.values;
+                std::snprintf(v, sizeof v, ",%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.2f", x.gyro_rad_s[0],
+                              x.gyro_rad_s[1], x.gyro_rad_s[2], x.accel_g[0], x.accel_g[1],
+                              x.accel_g[2], x.temp_c);
+            }
+            line += v;
+        }
     } else {
         line = plotter_line(s);
     }

@@ -1,8 +1,11 @@
 #pragma once
 // What `imu-sim decode` (and the live commands) write for each decoded sample, as it comes:
 //  - csv:     the estimate CSV (estimate_csv.hpp) with the sample's own fields after the
-//             quaternion: `t_s,qw,qx,qy,qz,seq,flags` (flags in decimal, docs/protocol.md);
-//             eval and plot read it as any estimate.
+//             quaternion: `t_s,qw,qx,qy,qz,seq,flags` (flags in decimal, docs/protocol.md),
+//             and when the first sample carries the sensor values (`raw on`) also
+//             `gx_rad_s,gy_rad_s,gz_rad_s,ax_g,ay_g,az_g,temp_c` (9 significant digits: Q7.24
+//             to 6e-8; empty cells for a later sample without them); eval and plot read it as
+//             any estimate.
 //  - plotter: `label:value` pairs, one line per sample, as the Arduino IDE's Serial Plotter and
 //             SerialPlot read them: `roll:R,pitch:P,yaw:Y,incl:I` in degrees (intrinsic ZYX
 //             angles, docs/conventions.md; incl the tilt of the sensor's z axis from vertical).
@@ -23,7 +26,8 @@ std::string plotter_line(const DecodedSample& sample);
 
 class RowWriter {
   public:
-    /// Opens `path` (io::Output: "-" is standard output) and writes the CSV header.
+    /// Opens `path` (io::Output: "-" is standard output); the CSV header goes out with the first
+    /// row.
     static std::optional<RowWriter> open(const std::string& path, RowFormat format,
                                          std::string& error);
 
@@ -40,6 +44,7 @@ class RowWriter {
     io::PacedOutput out_;
     RowFormat format_;
     std::uint64_t rows_ = 0;
+    bool values_ = false; ///< the CSV has the sensor-value columns
 };
 
 } // namespace imu_sim::decode

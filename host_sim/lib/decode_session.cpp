@@ -183,7 +183,8 @@ bool send_commands(const DecodeOptions& o, SerialPort& port, DecodeRun& run) {
         std::string error;
         if (!port.write(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size(), 1000,
                         error)) {
-            run.error = o.input + ": sending '" + line + "': " + error;
+            run.error = o.input;
+            run.error.append(": sending '").append(line).append("': ").append(error);
             return false;
         }
         const auto deadline =
@@ -192,7 +193,9 @@ bool send_commands(const DecodeOptions& o, SerialPort& port, DecodeRun& run) {
                (o.stop == nullptr || !o.stop->load())) {
             const auto got = port.read(buf, sizeof buf, kPollMs, error);
             if (!got) {
-                run.error = o.input + ": waiting for the reply to '" + line + "': " + error;
+                run.error = o.input;
+                run.error.append(": waiting for the reply to '").append(line).append("': ");
+                run.error += error;
                 return false;
             }
             session.feed(buf, *got);

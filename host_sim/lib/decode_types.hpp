@@ -10,11 +10,19 @@
 
 namespace imu_sim::decode {
 
+/// The sensor values sent with a sample (`raw on`: binary frame type 3, or the text columns).
+struct SampleValues {
+    std::array<double, 3> gyro_rad_s;
+    std::array<double, 3> accel_g;
+    double temp_c;
+};
+
 struct DecodedSample {
-    std::uint32_t sequence;
-    std::uint64_t time_us;   ///< the wire's 32-bit time, unwrapped across 2^32 wraps
-    std::array<double, 4> q; ///< w, x, y, z as sent (Q30 / 2^30 or the text's decimals)
-    std::uint8_t flags;
+    std::uint32_t sequence = 0;
+    std::uint64_t time_us = 0;    ///< the wire's 32-bit time, unwrapped across 2^32 wraps
+    std::array<double, 4> q = {}; ///< w, x, y, z as sent (Q30 / 2^30 or the text's decimals)
+    std::uint8_t flags = 0;
+    std::optional<SampleValues> values; ///< with the sensor-values output only
 };
 
 struct DecodeStats {

@@ -142,10 +142,11 @@ const char* BinaryFrameDecoder::try_frame(const std::uint8_t* encoded, std::size
         }
         return nullptr;
     }
-    if (type != protocol::kFrameTypeSample) {
+    if (type != protocol::kFrameTypeSample && type != protocol::kFrameTypeSampleValues) {
         return "unknown frame type";
     }
-    if (n != protocol::kSamplePayloadSize) {
+    const bool with_values = type == protocol::kFrameTypeSampleValues;
+    if (n != (with_values ? protocol::kSampleValuesPayloadSize : protocol::kSamplePayloadSize)) {
         return "sample frame of wrong length";
     }
     const std::uint8_t* p = decoded_.data();
@@ -159,6 +160,17 @@ const char* BinaryFrameDecoder::try_frame(const std::uint8_t* encoded, std::size
         s.q[i] = static_cast<double>(q30) / 1073741824.0;
     }
     s.flags = p[25];
+    if (with_values) {
+        constexpr double kQ24 = 16777216.0; // 2^24
+        SampleValues v{};
+        for (std::size_t i = 0; i < 3U; ++i) {
+            v.gyro_rad_s[i] =
+                static_cast<double>(protocol::load_le32_signed(p + 26 + 4U * i)) / kQ24;
+            v.accel_g[i] = static_cast<double>(protocol::load_le32_signed(p + 38 + 4U * i)) / kQ24;
+        }
+        v.temp_c = static_cast<double>(protocol::load_le16_signed(p + 50)) / 100.0;
+        s.values = v;
+    }
     if (const char* why = check_unit_quaternion(s, in_range, kBinaryNormTolerance)) {
         ++stats_.invalid;
         stats_.note_problem(segment_start_, why);

@@ -133,11 +133,15 @@ const char* TextLineDecoder::parse(DecodedSample& out, std::uint32_t& time_us,
             return "control or non-ASCII byte in text line";
         }
     }
-    std::array<std::string_view, 10> fields{};
+    std::array<std::string_view, 17> fields{};
     std::size_t count = 0;
-    if (!split_fields(std::string_view(line_), fields, count) || (count != 7 && count != 10)) {
-        return "text line without 7 or 10 fields";
+    if (!split_fields(std::string_view(line_), fields, count) ||
+        (count != 7 && count != 10 && count != 14 && count != 17)) {
+        return "text line without 7, 10, 14 or 17 fields";
     }
+    // 14 and 17: the sensor values after the flags (gyro rad/s, accel g, degC).
+    const bool with_values = count >= 14;
+    const std::size_t flags_at = with_values ? count - 8 : count - 1;
     if (!parse_u32(fields[0], 0xFFFFFFFFU, out.sequence)) {
         return "bad sequence number";
     }
@@ -155,7 +159,7 @@ const char* TextLineDecoder::parse(DecodedSample& out, std::uint32_t& time_us,
         }
         decimals = d;
     }
-    if (count == 10) {
+    if (flags_at == 9) {
         for (std::size_t i = 6; i < 9; ++i) {
             if (!parse_angle(fields[i])) {
                 return "bad Euler angle";
@@ -163,10 +167,20 @@ const char* TextLineDecoder::parse(DecodedSample& out, std::uint32_t& time_us,
         }
     }
     std::uint32_t flags = 0;
-    if (!parse_u32(fields[count - 1], 255U, flags)) {
+    if (!parse_u32(fields[flags_at], 255U, flags)) {
         return "bad flags";
     }
     out.flags = static_cast<std::uint8_t>(flags);
+    if (with_values) {
+        double v[7] = {};
+        for (std::size_t i = 0; i < 7; ++i) {
+            std::size_t d = 0;
+            if (!parse_decimal(fields[flags_at + 1 + i], v[i], d)) {
+                return "bad sensor value";
+            }
+        }
+        out.values = SampleValues{{v[0], v[1], v[2]}, {v[3], v[4], v[5]}, v[6]};
+    }
     return nullptr;
 }
 

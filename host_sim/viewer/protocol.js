@@ -11,6 +11,9 @@
 const kProtocolVersion = 1;
 const kFrameTypeSample = 1;
 const kFrameTypeMessage = 2;
+const kFrameTypeSampleValues = 3; // the sample with the sensor values (`raw on`)
+const kSampleValuesPayloadSize = 54;
+const kQ24One = 16777216; // 2^24
 const kSamplePayloadSize = 28;
 const kCrcSize = 2;
 const kMaxDecodedFrame = 1 + 200 + kCrcSize; // the longest message frame
@@ -402,10 +405,11 @@ export class BinaryDecoder {
             }
             return null;
         }
-        if (type !== kFrameTypeSample) {
+        if (type !== kFrameTypeSample && type !== kFrameTypeSampleValues) {
             return "unknown frame type";
         }
-        if (n !== kSamplePayloadSize) {
+        const withValues = type === kFrameTypeSampleValues;
+        if (n !== (withValues ? kSampleValuesPayloadSize : kSamplePayloadSize)) {
             return "sample frame of wrong length";
         }
         const sequence = loadLe32(d, 1);
@@ -418,6 +422,15 @@ export class BinaryDecoder {
             q[i] = q30 / kQ30One;
         }
         const sample = { sequence, time_us: 0, q, flags: d[25] };
+        if (withValues) {
+            const v = (at) => (loadLe32(d, at) | 0) / kQ24One;
+            const t = d[50] | (d[51] << 8);
+            sample.values = {
+                gyro_rad_s: [v(26), v(30), v(34)],
+                accel_g: [v(38), v(42), v(46)],
+                temp_c: (t < 0x8000 ? t : t - 0x10000) / 100,
+            };
+        }
         const why = checkUnitQuaternion(sample, inRange, kBinaryNormTolerance);
         if (why !== null) {
             ++this.stats.invalid;
@@ -537,9 +550,13 @@ export class TextDecoder {
             text += String.fromCharCode(u);
         }
         const fields = text.split(",");
-        if (fields.length !== 7 && fields.length !== 10) {
-            return { problem: "text line without 7 or 10 fields" };
+        const count = fields.length;
+        if (count !== 7 && count !== 10 && count !== 14 && count !== 17) {
+            return { problem: "text line without 7, 10, 14 or 17 fields" };
         }
+        // 14 and 17: the sensor values after the flags (gyro rad/s, accel g, degC).
+        const withValues = count >= 14;
+        const flagsAt = withValues ? count - 8 : count - 1;
         const sequence = parseU32(fields[0], 0xffffffff);
         if (sequence === null) {
             return { problem: "bad sequence number" };
@@ -561,18 +578,30 @@ export class TextDecoder {
             q[i] = d.value;
             decimals = d.decimals;
         }
-        if (fields.length === 10) {
+        if (flagsAt === 9) {
             for (let i = 6; i < 9; ++i) {
                 if (!parseAngle(fields[i])) {
                     return { problem: "bad Euler angle" };
                 }
             }
         }
-        const flags = parseU32(fields[fields.length - 1], 255);
+        const flags = parseU32(fields[flagsAt], 255);
         if (flags === null) {
             return { problem: "bad flags" };
         }
-        return { problem: null, sample: { sequence, time_us: 0, q, flags }, timeUs, decimals };
+        const sample = { sequence, time_us: 0, q, flags };
+        if (withValues) {
+            const v = [];
+            for (let i = 0; i < 7; ++i) {
+                const d = parseDecimal(fields[flagsAt + 1 + i]);
+                if (d === null) {
+                    return { problem: "bad sensor value" };
+                }
+                v.push(d.value);
+            }
+            sample.values = { gyro_rad_s: v.slice(0, 3), accel_g: v.slice(3, 6), temp_c: v[6] };
+        }
+        return { problem: null, sample, timeUs, decimals };
     }
 
     lineDone(lenient) {
@@ -645,7 +674,13 @@ export function decodeAll(bytes, mode) {
     const messages = [];
     const decoder = makeDecoder(mode, {
         sample: (s) =>
-            rows.push({ sequence: s.sequence, t_s: s.time_us / 1e6, q: s.q, flags: s.flags }),
+            rows.push({
+                sequence: s.sequence,
+                t_s: s.time_us / 1e6,
+                q: s.q,
+                flags: s.flags,
+                values: s.values,
+            }),
         message: (m) => messages.push(m),
     });
     decoder.feed(bytes);

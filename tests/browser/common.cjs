@@ -22,9 +22,10 @@ const workDir = () => {
 };
 
 /** `imu-sim replay SOURCE --mode MODE --uart-out OUT`: the C++ encoder's bytes. */
-function replayToUart(source, mode, out) {
+function replayToUart(source, mode, out, extra = []) {
     const est = out + ".estimate.csv";
-    execFileSync(imuSim(), ["replay", source, "-o", est, "--mode", mode, "--uart-out", out], {
+    const args = ["replay", source, "-o", est, "--mode", mode, "--uart-out", out, ...extra];
+    execFileSync(imuSim(), args, {
         stdio: ["ignore", "ignore", "pipe"],
     });
     return fs.readFileSync(out);

@@ -65,6 +65,17 @@ c.main(async () => {
             bytes: Buffer.concat([clean.subarray(0, 30000), noise, clean.subarray(30000, 60000)]),
         });
     }
+    // The sensor-values output (`raw on`: frame type 3, the value columns), clean and damaged.
+    for (const mode of ["binary", "text"]) {
+        const raw = c.replayToUart(source, mode, path.join(work, `broad02_raw.${mode}`), ["--raw"]);
+        streams.push({ name: `${mode} with sensor values`, mode, bytes: raw, values: true });
+        streams.push({
+            name: `${mode} with sensor values, damaged`,
+            mode,
+            bytes: c.corrupt(raw, 2000, { flips: 100, drops: 20, inserts: 20 }),
+            values: true,
+        });
+    }
     streams.push({
         name: "golden stream_binary.bin",
         mode: "binary",
@@ -82,6 +93,12 @@ c.main(async () => {
         const host = c.imuSimDecode(file, s.mode);
         const js = protocol.decodeAll(new Uint8Array(s.bytes), s.mode);
         compare(s.name, js, host);
+        if (s.values) {
+            c.check(
+                js.rows.length > 0 && js.rows.every((r) => r.values && r.values.accel_g.length === 3),
+                `${s.name}: rows without the sensor values`,
+            );
+        }
         crcSeen += js.stats.crc_errors;
         console.log(
             `${s.name}: ${js.rows.length} rows, crc errors ${js.stats.crc_errors}, ` +

@@ -85,6 +85,19 @@ TEST(Mpu6050Convert, TemperatureUsesTheFamilyFormula) {
     }
 }
 
+// The integer temperature of the sensor-values output is the datasheet formula in double,
+// rounded to a hundredth of a degree (half away from zero), for every int16 code.
+TEST(Mpu6050Convert, TemperatureInCentidegreesIsTheFormulaRounded) {
+    for (int raw = -32768; raw <= 32767; ++raw) {
+        const auto r = static_cast<std::int16_t>(raw);
+        const double c6050 = (static_cast<double>(raw) / 340.0) * 100.0;
+        const double c6500 = (static_cast<double>(raw) / 333.87) * 100.0;
+        ASSERT_EQ(mpu6050::temperature_cdeg(r, false), std::lround(c6050) + 3653) << raw;
+        ASSERT_EQ(mpu6050::temperature_cdeg(r, true), std::lround(c6500) + 2100) << raw;
+    }
+    EXPECT_EQ(mpu6050::temperature_cdeg(-3920, false), 2500); // 25.00 degC (RM §4.18)
+}
+
 TEST(Mpu6050Convert, RangesRoundTripThroughTheirFullScaleNumbers) {
     for (int fs = 0; fs < 4; ++fs) {
         const auto g =

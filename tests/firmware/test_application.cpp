@@ -4,6 +4,7 @@
 // implementation independent of the encoder.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -142,6 +143,88 @@ TEST(Application, TextLinesCarryTheEulerAnglesOfTheirOwnQuaternion) {
         }
         EXPECT_GT(turned, 1.0) << command; // the angles really moved
     }
+}
+
+/// Every decoded sample of a stream, values included (host decoders), and its messages.
+struct Decoded {
+    std::vector<imu_sim::decode::DecodedSample> samples;
+    std::vector<std::string> messages;
+};
+Decoded decode_samples(const std::string& bytes, imu_sim::decode::StreamMode mode) {
+    Decoded d;
+    imu_sim::decode::DecodeRun run;
+    imu_sim::decode::DecodeOptions options;
+    options.on_sample = [&](const imu_sim::decode::DecodedSample& s,
+                            const imu_sim::decode::DecodeStats&) { d.samples.push_back(s); };
+    options.on_message = [&](const std::string& m) { d.messages.push_back(m); };
+    imu_sim::decode::StreamDecoder decoder{mode, run, options};
+    decoder.feed(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size());
+    decoder.finish();
+    return d;
+}
+
+/// `raw on`: each sample carries the sensor's values, in both modes; the truth is the served
+/// motion (the model's stream is given at +-2 g / +-250 deg/s: 16384 LSB/g, 131 LSB/(deg/s),
+/// PS §6.1-6.2, whatever range the driver configured) and the temperature formula (RM §4.18).
+/// `raw off` ends them.
+TEST(Application, SensorValuesGoOutWithEachSampleWhenAsked) {
+    const double kPi = 3.14159265358979323846;
+    for (const auto mode : {protocol::OutputMode::Binary, protocol::OutputMode::Text}) {
+        const bool text = mode == protocol::OutputMode::Text;
+        SCOPED_TRACE(text ? "text" : "binary");
+        app::AppSettings settings;
+        settings.mode = mode;
+        settings.baud = 921600; // every sample fits, values and all: divider 1
+        Rig rig{settings};
+        rig.model.serve(std::vector<mpu6050::sim::ModelSample>(
+            400, {5000, -3000, 15000, -3920, 100, -80, 900}));
+        ASSERT_TRUE(rig.application.bring_up().ok());
+        StringSource on{"raw on\n"};
+        rig.application.poll_commands(on);
+        for (int i = 0; i < 20; ++i) {
+            ASSERT_TRUE(rig.tick().ok());
+        }
+        StringSource off{"raw off\n"};
+        rig.application.poll_commands(off);
+        for (int i = 0; i < 5; ++i) {
+            ASSERT_TRUE(rig.tick().ok());
+        }
+        const Decoded d =
+            decode_samples(rig.uart.bytes, text ? imu_sim::decode::StreamMode::Text
+                                                : imu_sim::decode::StreamMode::Binary);
+        ASSERT_EQ(d.samples.size(), 25U);
+        EXPECT_NE(std::find(d.messages.begin(), d.messages.end(), "ok: raw on"), d.messages.end());
+        EXPECT_NE(std::find(d.messages.begin(), d.messages.end(), "ok: raw off"), d.messages.end());
+        // Text writes 5 decimals; Q7.24 in binary is within 6e-8.
+        const double tol = text ? 5e-6 : 1e-7;
+        const double rad_per_lsb = kPi / 180.0 / 131.0;
+        for (std::size_t i = 0; i < 20; ++i) {
+            ASSERT_TRUE(d.samples[i].values.has_value()) << i;
+            const auto& v = *d.samples[i].values;
+            EXPECT_NEAR(v.accel_g[0], 5000.0 / 16384.0, tol);
+            EXPECT_NEAR(v.accel_g[1], -3000.0 / 16384.0, tol);
+            EXPECT_NEAR(v.accel_g[2], 15000.0 / 16384.0, tol);
+            EXPECT_NEAR(v.gyro_rad_s[0], 100.0 * rad_per_lsb, tol);
+            EXPECT_NEAR(v.gyro_rad_s[1], -80.0 * rad_per_lsb, tol);
+            EXPECT_NEAR(v.gyro_rad_s[2], 900.0 * rad_per_lsb, tol);
+            EXPECT_NEAR(v.temp_c, -3920.0 / 340.0 + 36.53, 0.005);
+        }
+        for (std::size_t i = 20; i < 25; ++i) {
+            EXPECT_FALSE(d.samples[i].values.has_value()) << i;
+        }
+    }
+}
+
+TEST(Application, RawNeedsOnOrOff) {
+    Rig rig;
+    rig.model.serve(std::vector<mpu6050::sim::ModelSample>(10, {0, 0, 8192, 0, 0, 0, 0}));
+    ASSERT_TRUE(rig.application.bring_up().ok());
+    rig.uart.bytes.clear();
+    StringSource rx{"raw maybe\n"};
+    rig.application.poll_commands(rx);
+    const Decoded d = decode_samples(rig.uart.bytes, imu_sim::decode::StreamMode::Binary);
+    ASSERT_EQ(d.messages.size(), 1U);
+    EXPECT_EQ(d.messages[0], "error: expected on or off");
 }
 
 TEST(Application, StatusAndDividerRepliesNameTheFilterTheCountersAndTheDivider) {

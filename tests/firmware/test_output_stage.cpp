@@ -59,7 +59,7 @@ TEST(OutputStage, SendsEveryDivisorthSampleAndTheDecoderReadsItBack) {
     ASSERT_EQ(stage.divider(), 4U);
     for (std::uint32_t k = 0; k < 40; ++k) {
         if (stage.due()) {
-            stage.send(sample(k));
+            stage.send(sample(k), [] { return protocol::SensorValues{}; });
         }
     }
     EXPECT_EQ(stage.outputs(), 10U);
@@ -79,7 +79,7 @@ TEST(OutputStage, TextLinesCarryTheEulerAnglesWhenOn) {
     settings.mode = protocol::OutputMode::Text;
     Stage stage{uart, settings, 5000};
     stage.set_euler(true, fusion::EulerSequence::ZYX, fusion::EulerConvention::Intrinsic);
-    stage.send(sample(1));
+    stage.send(sample(1), [] { return protocol::SensorValues{}; });
     // Yaw 0.2 rad = 11.459156 deg about z, no pitch or roll; angles with two decimals.
     EXPECT_EQ(uart.bytes, "1,1000,0.9950042,0.0000000,0.0000000,0.0998334,11.46,0.00,0.00,0\r\n");
 }

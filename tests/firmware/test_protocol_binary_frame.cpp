@@ -101,3 +101,29 @@ TEST(MessageFrame, TruncatesLongTextAndFitsItsBuffer) {
 }
 
 } // namespace
+
+namespace {
+// Decoded bytes of a sample frame with sensor values, from the layout in docs/protocol.md.
+TEST(SampleValuesFrame, SerialisesTheDocumentedLayoutByteForByte) {
+    const protocol::Sample s{0x01020304U, 0x0A0B0C0DU, {1 << 30, -1, 0, 0x12345678}, 0x11};
+    const protocol::SensorValues v{{1 << 24, -(1 << 24), 0x7FFFFFFF}, {0, 1, INT32_MIN}, -2};
+    std::uint8_t payload[protocol::kSampleValuesPayloadSize] = {};
+    protocol::serialize_sample_values(s, v, payload);
+    EXPECT_EQ(payload[0], 0x13); // version 1, type 3
+    std::uint8_t plain[protocol::kSamplePayloadSize] = {};
+    protocol::serialize_sample(s, plain);
+    for (std::size_t i = 1; i < 26; ++i) {
+        EXPECT_EQ(payload[i], plain[i]) << i; // the sample's fields as in type 1
+    }
+    const std::uint8_t values[26] = {0x00, 0x00, 0x00, 0x01, 0x00, 0x00, 0x00, 0xFF, 0xFF,
+                                     0xFF, 0xFF, 0x7F, 0x00, 0x00, 0x00, 0x00, 0x01, 0x00,
+                                     0x00, 0x00, 0x00, 0x00, 0x00, 0x80, 0xFE, 0xFF};
+    for (std::size_t i = 0; i < 26; ++i) {
+        EXPECT_EQ(payload[26 + i], values[i]) << 26 + i;
+    }
+    EXPECT_EQ(protocol::crc16_ccitt_false(payload, protocol::kSampleValuesPayloadSize), 0U);
+    std::uint8_t wire[protocol::kSampleValuesFrameSize] = {};
+    EXPECT_EQ(protocol::detail::encode_sample_values_frame_to(s, v, wire), 56U);
+    EXPECT_EQ(wire[55], 0x00);
+}
+} // namespace

@@ -12,9 +12,9 @@
 namespace {
 
 std::string line(const protocol::Sample& s, const protocol::TextOptions& o,
-                 const protocol::EulerDeg* e) {
+                 const protocol::EulerDeg* e, const protocol::SensorValues* v = nullptr) {
     char buf[protocol::kMaxTextLine] = {};
-    return {buf, protocol::encode_text_line(s, o, e, buf)};
+    return {buf, protocol::encode_text_line(s, o, e, buf, v)};
 }
 
 const protocol::Sample kSample{42, 420000, {1 << 30, 0, -(1 << 29), 1 << 28}, 0};
@@ -53,6 +53,22 @@ TEST(TextLine, WritesNanForAnglesThatAreNoneOrBeyond360) {
               "42,420000,1.0000000,0.0000000,-0.5000000,0.2500000,nan,nan,-360.0,0\r\n");
 }
 
+// The longest sensor values: -128 in Q7.24 and -327.68 degC.
+const protocol::SensorValues kWorstValues{
+    {INT32_MIN, INT32_MIN, INT32_MIN}, {INT32_MIN, INT32_MIN, INT32_MIN}, INT16_MIN};
+
+TEST(TextLine, WritesTheSensorValuesAfterTheFlags) {
+    // 1.5 rad/s, -0.25 rad/s, 2^-24 (rounds to 0.00000); 1 g, -0.5 g, 3.000001 g; 24.07 and
+    // -0.05 degC.
+    const protocol::SensorValues v{{3 << 23, -(1 << 22), 1}, {1 << 24, -(1 << 23), 50331665}, 2407};
+    EXPECT_EQ(line(kSample, {7, 1}, nullptr, &v),
+              "42,420000,1.0000000,0.0000000,-0.5000000,0.2500000,0,1.50000,-0.25000,0.00000,"
+              "1.00000,-0.50000,3.00000,24.07\r\n");
+    const protocol::SensorValues cold{{0, 0, 0}, {0, 0, 0}, -5};
+    EXPECT_EQ(line(kSample, {7, 1}, nullptr, &cold).substr(52),
+              ",0.00000,0.00000,0.00000,0.00000,0.00000,0.00000,-0.05\r\n");
+}
+
 TEST(TextLine, NeverExceedsTheStatedMaximumLength) {
     const protocol::Sample worst{
         0xFFFFFFFFU,
@@ -66,6 +82,8 @@ TEST(TextLine, NeverExceedsTheStatedMaximumLength) {
             const protocol::TextOptions o{qd, ed};
             EXPECT_EQ(line(worst, o, &e).size(), protocol::max_text_line_length(o, true));
             EXPECT_EQ(line(worst, o, nullptr).size(), protocol::max_text_line_length(o, false));
+            EXPECT_EQ(line(worst, o, &e, &kWorstValues).size(),
+                      protocol::max_text_line_length(o, true, true));
         }
     }
     EXPECT_EQ(protocol::max_text_line_length({}, false), 71U);
