@@ -31,12 +31,11 @@ message(STATUS "Firmware board: ${FIRMWARE_BOARD} (${ARM_CORE})")
 # Boards without an FPU run the fixed-point filter: their images must not link soft-float. The
 # single-precision FPU boards must not link soft double (settings are converted in float).
 # Instruction budgets per update (qemu.instruction_counts measures each variant against its
-# budget; docs/performance.md has the current counts). The M4F's target for robust is 450; with
-# the second-order reference low-pass it measures 533, so its budget is 540 until that is won back.
+# budget; docs/performance.md has the current counts).
 if(ARM_HAS_FPU)
     set(soft_float_check NO_SOFT_DOUBLE)
     set(filter_definitions FIRMWARE_FILTER_FLOAT)
-    set(instruction_budgets classic=132 robust=540)
+    set(instruction_budgets classic=132 robust=450)
 else()
     set(soft_float_check NO_SOFT_FLOAT)
     set(filter_definitions FIRMWARE_FILTER_FIXED)

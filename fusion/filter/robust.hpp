@@ -226,30 +226,66 @@ template <class T> class Robust : public FilterBase<T> {
         if (c_.butterworth) {
             // 1 / (1 + s tau + s^2 tau^2 / 2): u' = (a - r) / tau, r' = (u - r) / (tau / 2), in
             // r and v = u - r: u += k (a - r), then r += 2 k (u - r), v = u - r.
-            const Vec3<T> v = ref_lead_ + (a - ref_) * k;
-            const Vec3<T> step = v * (k + k);
-            ref_ += step;
-            ref_lead_ = v - step;
+            const Vec3<T> v = add(ref_lead_, scale(sub(a, ref_), k));
+            const Vec3<T> step = scale(v, k + k);
+            ref_ = add(ref_, step);
+            ref_lead_ = sub(v, step);
         } else {
-            ref_ += (a - ref_) * k;
+            ref_ = add(ref_, scale(sub(a, ref_), k));
         }
     }
 
     /// v as a vector fixed in the gyro-integrated frame, one step later: v - th x v +
     /// th x (th x v) / 2 (the rotation by -th to second order).
     static FUSION_INLINE void transport(Vec3<T>& v, const Vec3<T>& th) {
-        const Vec3<T> c1 = th.cross(v);
-        const Vec3<T> c2 = th.cross(c1);
+        const Vec3<T> c1 = cross(th, v);
+        const Vec3<T> c2 = cross(th, c1);
         v = Vec3<T>{v.x - c1.x + A::half(c2.x), v.y - c1.y + A::half(c2.y),
                     v.z - c1.z + A::half(c2.z)};
+    }
+
+    // Vector steps. Float: written out and always inlined, because at -Os gcc keeps
+    // fusion::Vec3's operators out of line, and a call per operation with its result passed
+    // through the stack was about a third of the M4F update; the expressions and their order
+    // are Vec3's, so the results are the same bits. Fixed point keeps Vec3's operators (its
+    // products are long multiplies: inlined everywhere they would not fit the ARMv6-M image).
+    static FUSION_INLINE Vec3<T> add(const Vec3<T>& a, const Vec3<T>& b) {
+        if constexpr (A::bounds_inputs) {
+            return a + b;
+        } else {
+            return {a.x + b.x, a.y + b.y, a.z + b.z};
+        }
+    }
+    static FUSION_INLINE Vec3<T> sub(const Vec3<T>& a, const Vec3<T>& b) {
+        if constexpr (A::bounds_inputs) {
+            return a - b;
+        } else {
+            return {a.x - b.x, a.y - b.y, a.z - b.z};
+        }
+    }
+    static FUSION_INLINE Vec3<T> scale(const Vec3<T>& v, T s) {
+        if constexpr (A::bounds_inputs) {
+            return v * s;
+        } else {
+            return {v.x * s, v.y * s, v.z * s};
+        }
+    }
+    static FUSION_INLINE Vec3<T> cross(const Vec3<T>& a, const Vec3<T>& b) {
+        if constexpr (A::bounds_inputs) {
+            return a.cross(b);
+        } else {
+            return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
+        }
     }
 
     /// Rest detector and bias update at rest (settings: rest_*).
     FUSION_INLINE void detect_rest(const Vec3<T>& g, const Vec3<T>& a, T dt) {
         const T k = dt * c_.inv_rest_lpf_tau;
-        gyro_mean_ += (g - gyro_mean_) * k;
-        accel_mean_ += (a - accel_mean_) * k; // sensor frame: independent of the bias estimate
-        const Vec3<T> dg = g - gyro_mean_, db = gyro_mean_ - bias_, da = a - accel_mean_;
+        gyro_mean_ = add(gyro_mean_, scale(sub(g, gyro_mean_), k));
+        // sensor frame: independent of the bias estimate
+        accel_mean_ = add(accel_mean_, scale(sub(a, accel_mean_), k));
+        const Vec3<T> dg = sub(g, gyro_mean_), db = sub(gyro_mean_, bias_),
+                      da = sub(a, accel_mean_);
         const bool still = A::sq3(dg.x, dg.y, dg.z) < c_.rest_dev2 &&
                            A::sq3(db.x, db.y, db.z) < c_.rest_max2 &&
                            A::sq3(da.x, da.y, da.z) < c_.rest_acc2;
@@ -263,8 +299,8 @@ template <class T> class Robust : public FilterBase<T> {
             return;
         }
         flags_.at_rest = true;
-        bias_ =
-            this->template bound3<29>(bias_ + (gyro_mean_ - bias_) * (dt * c_.inv_rest_bias_tau));
+        bias_ = this->template bound3<29>(
+            add(bias_, scale(sub(gyro_mean_, bias_), dt * c_.inv_rest_bias_tau)));
     }
 
     /// Madgwick 2010 eq. 47-48: w_eps = 2 q* (x) s_hat (vector part), bias += zeta w_eps dt,
