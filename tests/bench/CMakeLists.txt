@@ -7,6 +7,6 @@ foreach(src ${bench_sources})
     get_filename_component(name ${src} NAME_WE)
     add_executable(${name} ${src})
     target_link_libraries(${name} PRIVATE benchmark::benchmark benchmark::benchmark_main
-                                          mpu6050_attitude_warnings imu_sim_lib fusion Eigen3::Eigen)
+                                          mpu6050_attitude_warnings imu_sim_lib mpu6050_attitude::fusion Eigen3::Eigen)
     target_compile_definitions(${name} PRIVATE TEST_DATA_DIR="${TEST_DATA_DIR}")
 endforeach()
