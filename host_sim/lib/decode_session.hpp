@@ -74,8 +74,8 @@ DecodeRun run_decode(const DecodeOptions& options);
 /// The decoder of a stream fed piece by piece: run_decode's, and `imu-sim live`'s over the
 /// application's output as it is made. One mode, or both until one recognises the stream
 /// (StreamMode::Auto, above). Samples go to options.on_sample and rows to options.on_row when
-/// set, else rows into run.rows; messages to options.on_message. `run` and `options` must
-/// outlive the decoder.
+/// set, else rows into run.rows; messages to options.on_message. `run` must outlive the
+/// decoder (the options are copied).
 class StreamDecoder {
   public:
     /// `keep_both` (Auto only): both decoders read everything and every message is passed on at
@@ -103,7 +103,7 @@ class StreamDecoder {
     void deliver(const DecodedSample& s);
 
     DecodeRun& run_;
-    const DecodeOptions& options_;
+    DecodeOptions options_; ///< a copy: the sinks, whatever the caller's options' lifetime
     bool keep_both_;
     StreamMode decided_ = StreamMode::Auto;
     std::optional<BinaryFrameDecoder> binary_;
