@@ -4,7 +4,8 @@
 // `t_s,qw,qx,qy,qz`, one row per sample, as the protocol carried it (and `imu-sim qemu`
 // decodes it), at the source rows' times, and with --uart-out the UART bytes. --direct instead
 // runs the filter alone on a sample CSV at full precision (host_sim/lib/filter_replay.hpp), with
-// --set overrides.
+// --set overrides, and with --bias the filter's gyro bias estimate per row in the columns that
+// `gen --truth` uses for the sensor model's true bias, so that the two files compare row by row.
 #include <unistd.h>
 
 #include <cstdio>
@@ -77,6 +78,22 @@ int run_through_app(const Parser& parser, const std::string& in,
     return 0;
 }
 
+/// The estimates, with the filter's bias estimate per row when `with_bias`.
+bool write_direct(const std::string& output, const imu_sim::ReplayResult& result, bool with_bias,
+                  const imu_sim::Comments& comments, std::string& error) {
+    if (!with_bias) {
+        return imu_sim::write_estimate_csv(output, result.rows, error, comments);
+    }
+    auto writer = imu_sim::EstimateWriter::open(output, error, comments, false, true);
+    if (!writer) {
+        return false;
+    }
+    for (std::size_t i = 0; i < result.rows.size(); ++i) {
+        writer->add(result.rows[i], true, result.bias_rad_s[i]);
+    }
+    return writer->commit(error);
+}
+
 int run(const std::vector<std::string>& args) {
     std::string names;
     for (const auto& n : imu_sim::filter_names()) {
@@ -92,7 +109,9 @@ int run(const std::vector<std::string>& args) {
          {"raw", '\0', "", "the application's sensor-value output on (as `raw on`)"},
          {"direct", '\0', "", "the filter alone on a sample CSV (full precision)"},
          {"set", '\0', "K=V[,K=V]",
-          "with --direct: override settings (fusion/filter/settings.hpp)"}},
+          "with --direct: override settings (fusion/filter/settings.hpp)"},
+         {"bias", '\0', "",
+          "with --direct: add the filter's gyro bias estimate (gyro_bias_*_rad_s)"}},
         "Runs the firmware application (driver, filter, protocol) over the host HAL on a register\n"
         "trace or a sample CSV, and writes the decoded estimates at the input rows' times.");
     int exit_code = 0;
@@ -136,6 +155,10 @@ int run(const std::vector<std::string>& args) {
             return parser.usage_error("--set needs --direct (the application uses the settings "
                                       "compiled into the firmware)");
         }
+        if (parsed->has("bias")) {
+            return parser.usage_error("--bias needs --direct (the application's output carries "
+                                      "no bias estimate)");
+        }
         std::string mode_name = "binary";
         if (!imu_sim::cli::get_choice(*parsed, "mode", mode_name, {"binary", "text"}, error)) {
             return parser.usage_error(error);
@@ -158,7 +181,7 @@ int run(const std::vector<std::string>& args) {
     }
     const imu_sim::Comments comments = {{"input", in},
                                         {"samples_digest", imu_sim::samples_digest(*loaded.file)}};
-    if (!imu_sim::write_estimate_csv(output, result.rows, error, comments)) {
+    if (!write_direct(output, result, parsed->has("bias"), comments, error)) {
         return parser.failure(error);
     }
     std::fprintf(stderr, "replay (direct): %zu samples, filter %s, %u rejected\n",

@@ -29,6 +29,7 @@ ReplayResult replay_samples(const SampleFile& file, FilterOptions options) {
     }
     const double dt = 1.0 / file.sample_rate_hz;
     out.rows.reserve(file.rows.size());
+    out.bias_rad_s.reserve(file.rows.size());
     for (const SampleRow& r : file.rows) {
         const std::array<double, 3> g{mpu6050::gyro_rad_s(r.gx, gr.value()),
                                       mpu6050::gyro_rad_s(r.gy, gr.value()),
@@ -39,6 +40,7 @@ ReplayResult replay_samples(const SampleFile& file, FilterOptions options) {
         filter->update(g, a, dt);
         const auto q = filter->quaternion();
         out.rows.push_back({r.t_s, q[0], q[1], q[2], q[3]});
+        out.bias_rad_s.push_back(filter->bias_rad_s());
     }
     out.rejected = filter->rejected_count();
     out.final_bias_rad_s = filter->bias_rad_s();

@@ -37,3 +37,13 @@ add_test(NAME imu_sim.replay.beta_out_of_float_range
          COMMAND imu-sim replay ${_broad} --filter classic --beta 1e300 -o beta.csv)
 set_tests_properties(imu_sim.replay.beta_out_of_float_range PROPERTIES
     PASS_REGULAR_EXPRESSION "--beta 1e\\+300: out of the float range")
+
+# --bias: the filter's gyro bias estimate per row, in the columns of `gen --truth`'s true bias
+# (the static recording of gen_eval_plot.cmake); the application's output has none.
+add_test(NAME imu_sim.replay.direct_bias_columns
+         COMMAND imu-sim replay ${CMAKE_CURRENT_BINARY_DIR}/gen_static.csv --direct --bias -o -)
+set_tests_properties(imu_sim.replay.direct_bias_columns PROPERTIES FIXTURES_REQUIRED gen_static
+    PASS_REGULAR_EXPRESSION "t_s,qw,qx,qy,qz,gyro_bias_x_rad_s,gyro_bias_y_rad_s,gyro_bias_z_rad_s\n[0-9.]+,[^,]+,[^,]+,[^,]+,[^,]+,[^,]+,[^,]+,[^,\n]+\n")
+add_test(NAME imu_sim.replay.bias_needs_direct COMMAND imu-sim replay ${_broad} --bias -o bias.csv)
+set_tests_properties(imu_sim.replay.bias_needs_direct PROPERTIES
+    PASS_REGULAR_EXPRESSION "--bias needs --direct")

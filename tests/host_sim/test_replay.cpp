@@ -36,6 +36,26 @@ TEST(Replay, GivesOneEstimatePerRowUsingHeaderScalesAndRate) {
     }
 }
 
+TEST(Replay, GivesTheBiasEstimateAfterEveryRow) {
+    // At rest and level with a constant 1 deg/s on x: the rest detector engages after its
+    // 1.5 s and moves the bias toward the gyro mean with a 2 s time constant.
+    auto f = level_file(1000);
+    for (auto& r : f.rows) {
+        r.gx = 131;
+        r.gz = 0;
+    }
+    const auto r = imu_sim::replay_samples(f, {});
+    ASSERT_TRUE(r.error.empty()) << r.error;
+    ASSERT_EQ(r.bias_rad_s.size(), r.rows.size());
+    EXPECT_EQ(r.bias_rad_s.front()[0], 0.0); // nothing learnt from the first sample
+    EXPECT_EQ(r.bias_rad_s.back(), r.final_bias_rad_s);
+    const double deg = M_PI / 180;
+    EXPECT_NEAR(r.bias_rad_s.back()[0], 1.0 * deg, 0.05 * deg); // 1 - exp(-8 s / 2 s) = 0.98
+    EXPECT_NEAR(r.bias_rad_s.back()[1], 0.0, 1e-6);
+    EXPECT_NEAR(r.bias_rad_s.back()[2], 0.0, 1e-6);
+    EXPECT_LT(r.bias_rad_s[100][0], r.bias_rad_s[900][0]); // it grows with time
+}
+
 TEST(Replay, RejectsBadHeaders) {
     auto f = level_file(3);
     f.gyro_fs_dps = 300;
