@@ -29,7 +29,9 @@ std::string description() {
         "output ending in .csv or .csv.gz is a sample CSV (the tests/data/broad\n"
         "format), anything else a register trace (docs/trace-format.md). --truth\n"
         "writes t_s,qw,qx,qy,qz,moving (moving = 1 after the initial rest) and the\n"
-        "model's true gyro bias gyro_bias_x_rad_s,gyro_bias_y_rad_s,gyro_bias_z_rad_s.\n"
+        "model's true gyro bias gyro_bias_x_rad_s,gyro_bias_y_rad_s,gyro_bias_z_rad_s,\n"
+        "with the true accelerometer errors in `# true_accel_offset_g:` and\n"
+        "`# true_accel_matrix:` lines (reading = matrix * f + offset, g, row-major).\n"
         "scenarios:\n";
     for (const auto& s : imu_sim::scenarios()) {
         text += "  " + std::string(s.name) + std::string(12 - std::string(s.name).size(), ' ') +
@@ -43,6 +45,32 @@ std::array<double, 3> bias_array(const imu_sim::Generator& generator) {
     return {b.x, b.y, b.z};
 }
 
+/// The sensor model's true accelerometer errors, for the truth file: reading = matrix * f +
+/// offset (g, row-major), what `imu-sim calibrate` should find.
+imu_sim::Comments sensor_truth(const imu_sim::Generator& generator) {
+    const fusion::Vec3<double> b = generator.model().accel_offset_g();
+    const auto& m = generator.model().accel_matrix();
+    char offset[128];
+    std::snprintf(offset, sizeof offset, "%.9g %.9g %.9g", b.x, b.y, b.z);
+    std::string matrix;
+    for (const auto& row : m) {
+        for (const double v : row) {
+            char text[32];
+            std::snprintf(text, sizeof text, "%s%.9g", matrix.empty() ? "" : " ", v);
+            matrix += text;
+        }
+    }
+    return {{"true_accel_offset_g", offset}, {"true_accel_matrix", matrix}};
+}
+
+imu_sim::Comments truth_comments(const imu_sim::Generator& generator) {
+    imu_sim::Comments c{{"source", "imu-sim gen truth"}};
+    for (auto& kv : sensor_truth(generator)) {
+        c.push_back(std::move(kv));
+    }
+    return c;
+}
+
 /// Streams the rows to a sample CSV and the truth CSV.
 bool write_csv(imu_sim::Generator& generator, const std::string& output,
                const std::optional<std::string>& truth_path, std::string& error) {
@@ -51,8 +79,8 @@ bool write_csv(imu_sim::Generator& generator, const std::string& output,
         return false;
     }
     std::optional<imu_sim::EstimateWriter> truth =
-        truth_path ? imu_sim::EstimateWriter::open(*truth_path, error,
-                                                   {{"source", "imu-sim gen truth"}}, true, true)
+        truth_path ? imu_sim::EstimateWriter::open(*truth_path, error, truth_comments(generator),
+                                                   true, true)
                    : std::nullopt;
     if (truth_path && !truth) {
         return false;
@@ -103,9 +131,9 @@ bool write_trace(imu_sim::Generator& generator, const std::string& output,
     if (!truth_path) {
         return true;
     }
-    return imu_sim::write_truth_csv(
-        *truth_path, truth_rows, error,
-        {{"source", "imu-sim gen truth"}, {"samples_digest", imu_sim::samples_digest(file)}});
+    imu_sim::Comments comments = truth_comments(generator);
+    comments.emplace_back("samples_digest", imu_sim::samples_digest(file));
+    return imu_sim::write_truth_csv(*truth_path, truth_rows, error, comments);
 }
 
 int run(const std::vector<std::string>& args) {
@@ -116,6 +144,9 @@ int run(const std::vector<std::string>& args) {
          {"truth", '\0', "FILE", "also write the true orientation (t_s,qw,qx,qy,qz,moving)"},
          {"duration", '\0', "S", "seconds to generate (default 30, at most 86400)"},
          {"seed", '\0', "N", "random seed, 0..2^64-1 (default 1)"},
+         {"sensor-seed", '\0', "N",
+          "the sensor model's own seed (default: from --seed); the same sensor in other "
+          "motions"},
          {"rest", '\0', "S",
           "initial rest in seconds (default 10: the board kept still at "
           "power-up, long enough for the gyro bias to be learned)"},
@@ -147,8 +178,10 @@ int run(const std::vector<std::string>& args) {
     long long accel_fs = sensor.accel_fs_g;
     long long gyro_fs = sensor.gyro_fs_dps;
     std::string error;
+    std::uint64_t sensor_seed = 0;
     if (!imu_sim::cli::get_number(*parsed, "duration", scenario.duration_s, error, 1e-6, 86400.0) ||
         !imu_sim::cli::get_u64(*parsed, "seed", scenario.seed, error) ||
+        !imu_sim::cli::get_u64(*parsed, "sensor-seed", sensor_seed, error) ||
         !imu_sim::cli::get_number(*parsed, "rate", sensor.sample_rate_hz, error, 1.0, 8000.0) ||
         !imu_sim::cli::get_integer(*parsed, "accel-fs", accel_fs, error, 2, 16) ||
         !imu_sim::cli::get_integer(*parsed, "gyro-fs", gyro_fs, error, 250, 2000) ||
@@ -171,6 +204,9 @@ int run(const std::vector<std::string>& args) {
     sensor.gyro_fs_dps = static_cast<int>(gyro_fs);
     sensor.ideal = parsed->has("ideal");
     sensor.gyro_bias = !parsed->has("no-gyro-bias");
+    if (parsed->has("sensor-seed")) {
+        sensor.seed = sensor_seed;
+    }
     const auto truth = parsed->get("truth");
     if (!imu_sim::io::check_distinct({}, {*output, truth.value_or("")}, error)) {
         return parser.failure(error);

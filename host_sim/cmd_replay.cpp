@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "host_sim/lib/app_replay.hpp"
+#include "host_sim/lib/calibration_file.hpp"
 #include "host_sim/lib/cli.hpp"
 #include "host_sim/lib/command.hpp"
 #include "host_sim/lib/file_io.hpp"
@@ -27,7 +28,8 @@ using imu_sim::cli::Parser;
 int run_through_app(const Parser& parser, const std::string& in,
                     const imu_sim::FilterOptions& options, protocol::OutputMode mode,
                     bool sensor_values, const std::string& output,
-                    const std::optional<std::string>& uart_out) {
+                    const std::optional<std::string>& uart_out,
+                    const std::optional<std::string>& calibration) {
     const auto loaded = imu_sim::load_replay_input(in);
     if (!loaded.trace) {
         return parser.failure(loaded.error);
@@ -36,6 +38,13 @@ int run_through_app(const Parser& parser, const std::string& in,
     app.filter = imu_sim::filter_name(options.kind);
     app.mode = mode;
     app.sensor_values = sensor_values;
+    if (calibration) {
+        std::string error;
+        app.calibration = imu_sim::calibration::read_calibration_file(*calibration, error);
+        if (!app.calibration) {
+            return parser.failure(error);
+        }
+    }
     if (isatty(STDERR_FILENO) != 0 && loaded.trace->records.size() > 200'000) {
         app.progress = [](std::size_t done, std::size_t total) {
             const int percent =
@@ -90,6 +99,8 @@ int run(const std::vector<std::string>& args) {
          {"mode", '\0', "MODE", "UART protocol: binary (default) or text"},
          {"uart-out", '\0', "FILE", "also keep the application's UART bytes"},
          {"raw", '\0', "", "the application's sensor-value output on (as `raw on`)"},
+         {"calibration", '\0', "CAL.json",
+          "correct every sample before the filter (imu-sim calibrate -o CAL.json)"},
          {"direct", '\0', "", "the filter alone on a sample CSV (full precision)"},
          {"set", '\0', "K=V[,K=V]",
           "with --direct: override settings (fusion/filter/settings.hpp)"}},
@@ -128,7 +139,8 @@ int run(const std::vector<std::string>& args) {
     const std::string& in = parsed->positionals()[0];
     const std::string output = *parsed->get("output");
     const auto uart_out = parsed->get("uart-out");
-    if (!imu_sim::io::check_distinct({in}, {output, uart_out.value_or("")}, error)) {
+    if (!imu_sim::io::check_distinct({in, parsed->get("calibration").value_or("")},
+                                     {output, uart_out.value_or("")}, error)) {
         return parser.failure(error);
     }
     if (!parsed->has("direct")) {
@@ -142,11 +154,13 @@ int run(const std::vector<std::string>& args) {
         }
         const protocol::OutputMode mode =
             mode_name == "text" ? protocol::OutputMode::Text : protocol::OutputMode::Binary;
-        return run_through_app(parser, in, options, mode, parsed->has("raw"), output, uart_out);
+        return run_through_app(parser, in, options, mode, parsed->has("raw"), output, uart_out,
+                               parsed->get("calibration"));
     }
-    if (parsed->has("uart-out") || parsed->has("mode") || parsed->has("raw")) {
-        return parser.usage_error("--uart-out, --mode and --raw need the application path (drop "
-                                  "--direct)");
+    if (parsed->has("uart-out") || parsed->has("mode") || parsed->has("raw") ||
+        parsed->has("calibration")) {
+        return parser.usage_error("--uart-out, --mode, --raw and --calibration need the "
+                                  "application path (drop --direct)");
     }
     const auto loaded = imu_sim::load_sample_csv(in);
     if (!loaded.file) {

@@ -18,8 +18,11 @@
 
 namespace app {
 
-template <class Bus, class Clock, class Uart, class Filters> class Application {
-    using Loop = SampleLoop<Bus, Clock, Filters>;
+/// `Calibration`: see SampleLoop (the default adds no code and changes no output).
+template <class Bus, class Clock, class Uart, class Filters,
+          class Calibration = mpu6050::NoCalibration>
+class Application {
+    using Loop = SampleLoop<Bus, Clock, Filters, Calibration>;
     using Output = OutputStage<Uart>;
 
   public:
@@ -54,6 +57,9 @@ template <class Bus, class Clock, class Uart, class Filters> class Application {
         }
         return s;
     }
+
+    /// The calibration applied to every later sample (before the filter).
+    void set_calibration(const Calibration& calibration) { loop_.set_calibration(calibration); }
 
     /// Feeds received bytes to the command parser and executes finished lines.
     template <class Source> void poll_commands(Source& rx) { commands_.poll(rx); }

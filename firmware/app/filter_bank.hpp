@@ -11,6 +11,7 @@
 #include <type_traits>
 
 #include "drivers/mpu6050/sample.hpp"
+#include "drivers/mpu6050/sensor_calibration.hpp"
 #include "firmware/app/app_settings.hpp"
 #include "firmware/app/command_types.hpp"
 #include "firmware/protocol/sample.hpp"
@@ -39,6 +40,7 @@ template <class T> class FilterBank {
     using Robust = fusion::filter::Robust<T>;
 
   public:
+    using Scalar = T;
     static constexpr bool kFloat = std::is_same_v<T, float>; ///< float maths allowed at run time
     static constexpr FilterChoice kClassic =
         kFloat ? FilterChoice::Classic : FilterChoice::ClassicFixed;
@@ -90,8 +92,15 @@ template <class T> class FilterBank {
 
     /// One sample through the selected filter; dt in microseconds (from the sample times).
     fusion::filter::UpdateResult update(const mpu6050::Sample& s, std::uint32_t dt_us) {
-        const fusion::Vec3<T> g = s.gyro<T>();
-        const fusion::Vec3<T> a = s.accel<T>();
+        return update(s, dt_us, mpu6050::NoCalibration{});
+    }
+    /// The same with the sample's physical units corrected by `calibration`
+    /// (drivers/mpu6050/sensor_calibration.hpp: NoCalibration or CalibrationModel<T>).
+    template <class Calibration>
+    fusion::filter::UpdateResult update(const mpu6050::Sample& s, std::uint32_t dt_us,
+                                        const Calibration& calibration) {
+        const fusion::Vec3<T> g = calibration.template gyro<T>(s);
+        const fusion::Vec3<T> a = calibration.template accel<T>(s);
         const T dt = dt_of(dt_us);
         return choice_ == kClassic ? classic_.update(g, a, dt) : robust_.update(g, a, dt);
     }

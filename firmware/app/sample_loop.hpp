@@ -4,14 +4,19 @@
 // samples missed since the last read (from the sample times), and the filter update. It knows
 // nothing of the UART: the application sends what output() gives it.
 #include <cstdint>
+#include <type_traits>
 
 #include "drivers/mpu6050/mpu6050.hpp"
+#include "drivers/mpu6050/sensor_calibration.hpp"
 #include "firmware/app/app_settings.hpp"
 #include "firmware/protocol/sample.hpp"
 
 namespace app {
 
-template <class Bus, class Clock, class Filters> class SampleLoop {
+/// `Calibration` corrects the sample's physical units before the filter
+/// (drivers/mpu6050/sensor_calibration.hpp); the default, NoCalibration, is the raw conversion.
+template <class Bus, class Clock, class Filters, class Calibration = mpu6050::NoCalibration>
+class SampleLoop {
   public:
     using Sensor = mpu6050::Mpu6050<Bus, Clock>;
 
@@ -71,7 +76,11 @@ template <class Bus, class Clock, class Filters> class SampleLoop {
         have_last_ = true;
         last_t_us_ = s.t_us;
         last_ = s;
-        (void)filters_.update(s, dt_us);
+        if constexpr (std::is_same_v<Calibration, mpu6050::NoCalibration>) {
+            (void)filters_.update(s, dt_us); // any filter bank: the raw conversion
+        } else {
+            (void)filters_.update(s, dt_us, calibration_);
+        }
         ++samples_;
         return {};
     }
@@ -116,6 +125,9 @@ template <class Bus, class Clock, class Filters> class SampleLoop {
         return true;
     }
 
+    /// The calibration applied to every later sample.
+    void set_calibration(const Calibration& calibration) { calibration_ = calibration; }
+
     [[nodiscard]] Sensor& sensor() { return sensor_; }
     [[nodiscard]] const Sensor& sensor() const { return sensor_; }
     [[nodiscard]] Filters& filters() { return filters_; }
@@ -129,6 +141,7 @@ template <class Bus, class Clock, class Filters> class SampleLoop {
     Sensor sensor_;
     Filters filters_;
     FilterSettings filter_settings_;
+    Calibration calibration_{};
     std::uint32_t period_us_;
     std::uint8_t attempts_;
     std::uint32_t samples_ = 0;

@@ -35,8 +35,11 @@ AppReplayResult run(const hal::host::Trace& trace, const std::string& name,
             return out;
         }
     }
-    app::Application<hal::host::ReplayBus, Clock, UartString, Filters> application{
+    using Calibration = mpu6050::CalibrationModel<typename Filters::Scalar>;
+    app::Application<hal::host::ReplayBus, Clock, UartString, Filters, Calibration> application{
         bus, clock, uart, s, Filters::coefficients(s.filters)};
+    application.set_calibration(
+        Calibration::from(options.calibration.value_or(mpu6050::SensorCalibration{})));
     if (!application.filters().select(choice)) {
         out.error = name + ": filter " + options.filter + " is not available";
         return out;

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "drivers/mpu6050/sensor_calibration.hpp"
 #include "firmware/app/application.hpp"
 #include "hal/host/trace_record.hpp"
 #include "host_sim/lib/filter_replay.hpp"
@@ -20,6 +21,9 @@ struct AppReplayOptions {
     std::optional<float> beta;     ///< float filters only
     protocol::OutputMode mode = protocol::OutputMode::Binary;
     bool sensor_values = false; ///< the sensor values with each sample (as `raw on`)
+    /// Applied to every sample before the filter (drivers/mpu6050/sensor_calibration.hpp);
+    /// none: the raw conversion, bit for bit the firmware's output.
+    std::optional<mpu6050::SensorCalibration> calibration;
     /// Called now and then with (records replayed, records in the trace); may be empty.
     std::function<void(std::size_t, std::size_t)> progress;
 };

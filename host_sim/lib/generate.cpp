@@ -26,7 +26,7 @@ std::optional<Generator> Generator::create(const ScenarioOptions& scenario,
 Generator::Generator(const ScenarioOptions& scenario, const SensorModelConfig& sensor,
                      std::unique_ptr<Motion> motion)
     : scenario_{scenario}, rate_hz_{sensor.sample_rate_hz}, motion_{std::move(motion)},
-      model_{sensor, scenario.seed ^ 0x9E3779B97F4A7C15ULL} {
+      model_{sensor, sensor.seed.value_or(scenario.seed) ^ 0x9E3779B97F4A7C15ULL} {
     header_.sample_rate_hz = sensor.sample_rate_hz;
     header_.accel_fs_g = sensor.accel_fs_g;
     header_.gyro_fs_dps = sensor.gyro_fs_dps;
@@ -44,6 +44,10 @@ Generator::Generator(const ScenarioOptions& scenario, const SensorModelConfig& s
                    "pointing up at rest"},
         {"license", "generated data, no licence restrictions"},
     };
+    if (sensor.seed) {
+        header_.header.insert(header_.header.begin() + 3,
+                              {"sensor_seed", std::to_string(*sensor.seed)});
+    }
     count_ = static_cast<std::size_t>(std::floor(scenario.duration_s * sensor.sample_rate_hz)) + 1;
 }
 

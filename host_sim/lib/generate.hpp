@@ -29,6 +29,9 @@ class Generator {
     /// The sensor model's true gyro bias at the row next() returned last, rad/s.
     [[nodiscard]] fusion::Vec3<double> gyro_bias_rad_s() const { return model_.gyro_bias_rad_s(); }
 
+    /// The sensor model (its true errors, for the truth file).
+    [[nodiscard]] const SensorModel& model() const { return model_; }
+
   private:
     Generator(const ScenarioOptions& scenario, const SensorModelConfig& sensor,
               std::unique_ptr<Motion> motion);

@@ -7,6 +7,7 @@
 
 #include "fusion/axis_angle.hpp"
 #include "fusion/bezier.hpp"
+#include "fusion/interpolation.hpp"
 #include "fusion/scalar.hpp"
 #include "fusion/squad.hpp"
 
@@ -170,6 +171,60 @@ class ShakeMotion final : public Motion {
     V direction_{1, 0, 0};
 };
 
+/// The six-position calibration: the rest with +z up, then each other face up (+x, +y, -x, -y,
+/// -z) and then random orientations, each held still for kHold_s after a kMove_s move (a slerp
+/// with a smoothstep profile: no jerk at either end), the last held for ever.
+class SixPositionMotion final : public Motion {
+  public:
+    static constexpr double kMove_s = 2.0;
+    static constexpr double kHold_s = 3.0;
+    static constexpr std::size_t kRandomPoses = 12;
+
+    explicit SixPositionMotion(const ScenarioOptions& o) : rest_s_{std::max(o.rest_s, kHold_s)} {
+        const double quarter = kPi / 2.0;
+        keys_ = {Q::identity(),
+                 fusion::from_axis_angle(vec(0, 1, 0), -quarter), // +x up
+                 fusion::from_axis_angle(vec(1, 0, 0), quarter),  // +y up
+                 fusion::from_axis_angle(vec(0, 1, 0), quarter),  // -x up
+                 fusion::from_axis_angle(vec(1, 0, 0), -quarter), // -y up
+                 fusion::from_axis_angle(vec(1, 0, 0), kPi)};     // -z up
+        std::mt19937_64 rng(o.seed ^ 0x6C62272E07BB0142ULL);
+        std::normal_distribution<double> unit(0.0, 1.0);
+        for (std::size_t i = 0; i < kRandomPoses; ++i) {
+            // A uniformly random orientation: a normalised 4-D Gaussian (Shoemake / Muller).
+            const double w = unit(rng);
+            const double x = unit(rng);
+            const double y = unit(rng);
+            const Q q{w, x, y, unit(rng)};
+            keys_.push_back(q.normalized());
+        }
+    }
+
+    MotionState at(double t_s) const override {
+        const auto orientation = [this](double t) { return orientation_at(t); };
+        return {orientation(t_s), body_rate(orientation, t_s, kDiffStep_s), vec(0, 0, 0)};
+    }
+
+  private:
+    Q orientation_at(double t_s) const {
+        if (t_s <= rest_s_) {
+            return keys_[0];
+        }
+        const double period = kMove_s + kHold_s;
+        const double u = (t_s - rest_s_) / period;
+        const auto i = static_cast<std::size_t>(u);
+        if (i + 1 >= keys_.size()) {
+            return keys_.back();
+        }
+        const double f = std::min(1.0, (u - static_cast<double>(i)) * period / kMove_s);
+        const double s = f * f * (3.0 - 2.0 * f);
+        return fusion::slerp(keys_[i], keys_[i + 1], s);
+    }
+
+    double rest_s_;
+    std::vector<Q> keys_;
+};
+
 } // namespace
 
 const std::vector<ScenarioInfo>& scenarios() {
@@ -180,6 +235,8 @@ const std::vector<ScenarioInfo>& scenarios() {
         {"rotate-z", "rest, then a constant rate about the sensor z axis"},
         {"smooth", "random smooth motion: squad through random keys, Bezier position path"},
         {"shake", "fixed tilt, small rotations, 0.6 g shaking and 0.3 g vibration"},
+        {"six-position", "calibration: each face up held 3 s (all six by rest + 25 s), then 12 "
+                         "random poses (by rest + 85 s)"},
     };
     return list;
 }
@@ -203,6 +260,9 @@ std::unique_ptr<Motion> make_motion(const ScenarioOptions& o, std::string& error
     }
     if (o.name == "shake") {
         return std::make_unique<ShakeMotion>(o);
+    }
+    if (o.name == "six-position") {
+        return std::make_unique<SixPositionMotion>(o);
     }
     error = "unknown scenario '" + o.name + "' (see imu-sim gen --help)";
     return nullptr;

@@ -6,6 +6,7 @@
 // errors, quantisation to the full-scale LSB and saturation at int16, the die temperature in
 // TEMP_OUT, and read-time jitter.
 #include <cstdint>
+#include <optional>
 #include <random>
 
 #include "fusion/scalar.hpp"
@@ -34,6 +35,9 @@ struct SensorModelConfig {
     /// every other error and every random draw unchanged, so that a seed with and without bias
     /// differs in the bias alone
     bool gyro_bias = true;
+    /// The seed of the sensor's own draws (its errors and noise); none: derived from the
+    /// scenario's seed. The same sensor seed in two scenarios is the same sensor.
+    std::optional<std::uint64_t> seed;
 };
 
 struct RawSample {
@@ -53,6 +57,11 @@ class SensorModel {
     /// The true gyro bias of the last sample (offset, random walk and temperature term), rad/s:
     /// what a bias estimator should find (gen --truth writes it).
     [[nodiscard]] fusion::Vec3<double> gyro_bias_rad_s() const { return last_bias_dps_ * kRad; }
+
+    /// The accelerometer's true errors: reading = matrix * f + offset_g (g), row-major, plus
+    /// noise; what a calibration should find (gen --truth writes them).
+    [[nodiscard]] const double (&accel_matrix() const)[3][3] { return accel_matrix_.m; }
+    [[nodiscard]] fusion::Vec3<double> accel_offset_g() const { return accel_bias_g_; }
 
   private:
     static constexpr double kRad = fusion::pi_v<double> / 180.0;

@@ -1,0 +1,111 @@
+#pragma once
+// The sensor's calibration model, applied to a sample's physical units before the filter:
+//   accel_corrected_g = gain * (accel_g - accel_offset_g)   (gain: 3 x 3, the inverse of the
+//                                                             sensitivity matrix, cross-axis terms
+//                                                             off the diagonal)
+//   gyro_corrected    = gyro_rad_s - gyro_offset_rad_s
+// The accelerometer model is the one of a six-position calibration (STMicroelectronics AN4508,
+// "Parameters and calibration of a low-g 3-axis accelerometer", section 5: offset and a 3 x 3
+// matrix from the readings with each axis up and down). The host solvers that compute it live
+// in host_sim/lib/calibration_solve.hpp.
+//
+// Two ways to use it, both header-only and freestanding:
+// - NoCalibration: the raw conversion of sample.hpp, unchanged (the default of the application
+//   loop): every existing output stays bit-identical and no code is added to an image.
+// - CalibrationModel<T> (T = float or fusion::fixed::Q24): the parameters in T, ready to apply;
+//   an identity model returns the raw conversion unchanged too.
+#include <type_traits>
+
+#include "drivers/mpu6050/sample.hpp"
+#include "fusion/fixed/q.hpp"
+#include "fusion/vector3.hpp"
+
+namespace mpu6050 {
+
+/// The calibration in natural units (what a calibration file stores; chip axes).
+struct SensorCalibration {
+    float accel_offset_g[3] = {0.0f, 0.0f, 0.0f};
+    /// Row-major correction matrix, applied after subtracting the offset.
+    float accel_gain[3][3] = {{1.0f, 0.0f, 0.0f}, {0.0f, 1.0f, 0.0f}, {0.0f, 0.0f, 1.0f}};
+    float gyro_offset_rad_s[3] = {0.0f, 0.0f, 0.0f};
+};
+
+/// The identity: a sample's physical units exactly as sample.hpp converts them.
+struct NoCalibration {
+    template <class T> [[nodiscard]] constexpr fusion::Vec3<T> accel(const Sample& s) const {
+        return s.accel<T>();
+    }
+    template <class T> [[nodiscard]] constexpr fusion::Vec3<T> gyro(const Sample& s) const {
+        return s.gyro<T>();
+    }
+};
+
+/// A SensorCalibration in the filter's scalar type. For fixed::Q24 build it in a constant
+/// expression or on the host (the conversion uses double); applying it is integer-only.
+template <class T> struct CalibrationModel {
+    static_assert(std::is_same_v<T, float> || std::is_same_v<T, fusion::fixed::Q24>,
+                  "float or fixed::Q24");
+    T accel_offset[3]{};
+    T accel_gain[3][3]{};
+    T gyro_offset[3]{};
+    bool identity = true; ///< true: accel() and gyro() return the raw conversion unchanged
+
+    [[nodiscard]] static constexpr CalibrationModel from(const SensorCalibration& c) {
+        CalibrationModel m;
+        m.identity = true;
+        for (unsigned i = 0; i < 3; ++i) {
+            m.accel_offset[i] = of(c.accel_offset_g[i]);
+            m.gyro_offset[i] = of(c.gyro_offset_rad_s[i]);
+            m.identity =
+                m.identity && is_zero(c.accel_offset_g[i]) && is_zero(c.gyro_offset_rad_s[i]);
+            for (unsigned j = 0; j < 3; ++j) {
+                m.accel_gain[i][j] = of(c.accel_gain[i][j]);
+                m.identity = m.identity && is_zero(c.accel_gain[i][j] - (i == j ? 1.0f : 0.0f));
+            }
+        }
+        return m;
+    }
+
+    /// Corrected specific force, g.
+    [[nodiscard]] constexpr fusion::Vec3<T> accel(const Sample& s) const {
+        const fusion::Vec3<T> a = s.accel<T>();
+        if (identity) {
+            return a;
+        }
+        const T d[3] = {a.x - accel_offset[0], a.y - accel_offset[1], a.z - accel_offset[2]};
+        T out[3]{};
+        for (unsigned i = 0; i < 3; ++i) {
+            out[i] = accel_gain[i][0] * d[0] + accel_gain[i][1] * d[1] + accel_gain[i][2] * d[2];
+        }
+        return {out[0], out[1], out[2]};
+    }
+    /// Corrected angular rate, rad/s.
+    [[nodiscard]] constexpr fusion::Vec3<T> gyro(const Sample& s) const {
+        const fusion::Vec3<T> g = s.gyro<T>();
+        if (identity) {
+            return g;
+        }
+        return {g.x - gyro_offset[0], g.y - gyro_offset[1], g.z - gyro_offset[2]};
+    }
+    /// The same, under the names the application loop calls (NoCalibration's interface).
+    template <class U> [[nodiscard]] constexpr fusion::Vec3<T> accel(const Sample& s) const {
+        static_assert(std::is_same_v<U, T>, "a model applies in its own scalar type");
+        return accel(s);
+    }
+    template <class U> [[nodiscard]] constexpr fusion::Vec3<T> gyro(const Sample& s) const {
+        static_assert(std::is_same_v<U, T>, "a model applies in its own scalar type");
+        return gyro(s);
+    }
+
+  private:
+    static constexpr bool is_zero(float v) { return !(v < 0.0f) && !(v > 0.0f); }
+    static constexpr T of(float v) {
+        if constexpr (std::is_same_v<T, float>) {
+            return v;
+        } else {
+            return T::from_double(static_cast<double>(v));
+        }
+    }
+};
+
+} // namespace mpu6050
