@@ -1,6 +1,7 @@
 // imu-sim calibrate: the accelerometer offsets, scales and cross-axis terms and the gyro bias
 // from a capture held still in several orientations (host_sim/lib/calibration_solve.hpp),
 // printed with the residual of every pose, and written as CAL.json for `replay --calibration`.
+#include <algorithm>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -95,7 +96,8 @@ int run(const std::vector<std::string>& args) {
         }
     }
     const std::vector<cal::Pose> poses = cal::detect_poses(*capture);
-    const cal::Solution solution = cal::solve(poses, method);
+    cal::Solution solution = cal::solve(poses, method);
+    cal::solve_gyro_gain(*capture, poses, solution);
     std::printf("%s: %zu samples at %g Hz, %zu still poses\n", in.c_str(), capture->readings.size(),
                 capture->sample_rate_hz, poses.size());
     if (poses.empty()) {
@@ -108,6 +110,20 @@ int run(const std::vector<std::string>& args) {
         return parser.failure(in + ": " + solution.error);
     }
     print_solution(solution, method);
+    if (solution.gyro_gain_fitted) {
+        double worst = 0.0;
+        for (const double r : solution.move_residual_deg) {
+            worst = std::max(worst, r);
+        }
+        const cal::Mat& g = solution.gyro_sensitivity;
+        std::printf("gyro scale          %.5f %.5f %.5f\n", g[0][0], g[1][1], g[2][2]);
+        std::printf("gyro cross-axis     xy %+.5f xz %+.5f yx %+.5f yz %+.5f zx %+.5f zy %+.5f\n",
+                    g[0][1], g[0][2], g[1][0], g[1][2], g[2][0], g[2][1]);
+        std::printf("gyro moves          %zu, residual at most %.3f deg\n",
+                    solution.move_residual_deg.size(), worst);
+    } else {
+        std::printf("%s\n", solution.gyro_note.c_str());
+    }
     if (output && !imu_sim::io::write_file(*output, cal::to_json(solution, method), error)) {
         return parser.failure(error);
     }

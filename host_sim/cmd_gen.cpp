@@ -30,8 +30,9 @@ std::string description() {
         "format), anything else a register trace (docs/trace-format.md). --truth\n"
         "writes t_s,qw,qx,qy,qz,moving (moving = 1 after the initial rest) and the\n"
         "model's true gyro bias gyro_bias_x_rad_s,gyro_bias_y_rad_s,gyro_bias_z_rad_s,\n"
-        "with the true accelerometer errors in `# true_accel_offset_g:` and\n"
-        "`# true_accel_matrix:` lines (reading = matrix * f + offset, g, row-major).\n"
+        "with the true sensor errors in `# true_accel_offset_g:`, `# true_accel_matrix:`\n"
+        "(reading = matrix * f + offset, g) and `# true_gyro_matrix:` lines\n"
+        "(reading = matrix * w + bias; row-major).\n"
         "scenarios:\n";
     for (const auto& s : imu_sim::scenarios()) {
         text += "  " + std::string(s.name) + std::string(12 - std::string(s.name).size(), ' ') +
@@ -45,22 +46,27 @@ std::array<double, 3> bias_array(const imu_sim::Generator& generator) {
     return {b.x, b.y, b.z};
 }
 
-/// The sensor model's true accelerometer errors, for the truth file: reading = matrix * f +
-/// offset (g, row-major), what `imu-sim calibrate` should find.
+/// The sensor model's true errors, for the truth file: accelerometer reading = matrix * f +
+/// offset (g), gyro reading = matrix * w + bias (row-major), what `imu-sim calibrate` should
+/// find.
 imu_sim::Comments sensor_truth(const imu_sim::Generator& generator) {
     const fusion::Vec3<double> b = generator.model().accel_offset_g();
-    const auto& m = generator.model().accel_matrix();
     char offset[128];
     std::snprintf(offset, sizeof offset, "%.9g %.9g %.9g", b.x, b.y, b.z);
-    std::string matrix;
-    for (const auto& row : m) {
-        for (const double v : row) {
-            char text[32];
-            std::snprintf(text, sizeof text, "%s%.9g", matrix.empty() ? "" : " ", v);
-            matrix += text;
+    const auto text = [](const double(&m)[3][3]) {
+        std::string out;
+        for (const auto& row : m) {
+            for (const double v : row) {
+                char number[32];
+                std::snprintf(number, sizeof number, "%s%.9g", out.empty() ? "" : " ", v);
+                out += number;
+            }
         }
-    }
-    return {{"true_accel_offset_g", offset}, {"true_accel_matrix", matrix}};
+        return out;
+    };
+    return {{"true_accel_offset_g", offset},
+            {"true_accel_matrix", text(generator.model().accel_matrix())},
+            {"true_gyro_matrix", text(generator.model().gyro_matrix())}};
 }
 
 imu_sim::Comments truth_comments(const imu_sim::Generator& generator) {

@@ -3,10 +3,13 @@
 //   accel_corrected_g = gain * (accel_g - accel_offset_g)   (gain: 3 x 3, the inverse of the
 //                                                             sensitivity matrix, cross-axis terms
 //                                                             off the diagonal)
-//   gyro_corrected    = gyro_rad_s - gyro_offset_rad_s
+//   gyro_corrected    = gyro_gain * (gyro_rad_s - gyro_offset_rad_s)
 // The accelerometer model is the one of a six-position calibration (STMicroelectronics AN4508,
 // "Parameters and calibration of a low-g 3-axis accelerometer", section 5: offset and a 3 x 3
-// matrix from the readings with each axis up and down). The host solvers that compute it live
+// matrix from the readings with each axis up and down); the gyro's the same shape, its gain
+// found from the moves between still poses (Tedaldi, Pretto, Menegatti, "A robust and easy to
+// implement method for IMU calibration without external equipments", ICRA 2014). The host
+// solvers that compute it live
 // in host_sim/lib/calibration_solve.hpp.
 //
 // Two ways to use it, both header-only and freestanding:
@@ -28,6 +31,8 @@ struct SensorCalibration {
     /// Row-major correction matrix, applied after subtracting the offset.
     float accel_gain[3][3] = {{1.0f, 0.0f, 0.0f}, {0.0f, 1.0f, 0.0f}, {0.0f, 0.0f, 1.0f}};
     float gyro_offset_rad_s[3] = {0.0f, 0.0f, 0.0f};
+    /// Row-major correction matrix, applied after subtracting the offset.
+    float gyro_gain[3][3] = {{1.0f, 0.0f, 0.0f}, {0.0f, 1.0f, 0.0f}, {0.0f, 0.0f, 1.0f}};
 };
 
 /// The identity: a sample's physical units exactly as sample.hpp converts them.
@@ -48,6 +53,7 @@ template <class T> struct CalibrationModel {
     T accel_offset[3]{};
     T accel_gain[3][3]{};
     T gyro_offset[3]{};
+    T gyro_gain[3][3]{};
     bool identity = true; ///< true: accel() and gyro() return the raw conversion unchanged
 
     [[nodiscard]] static constexpr CalibrationModel from(const SensorCalibration& c) {
@@ -60,7 +66,10 @@ template <class T> struct CalibrationModel {
                 m.identity && is_zero(c.accel_offset_g[i]) && is_zero(c.gyro_offset_rad_s[i]);
             for (unsigned j = 0; j < 3; ++j) {
                 m.accel_gain[i][j] = of(c.accel_gain[i][j]);
-                m.identity = m.identity && is_zero(c.accel_gain[i][j] - (i == j ? 1.0f : 0.0f));
+                m.gyro_gain[i][j] = of(c.gyro_gain[i][j]);
+                const float one = i == j ? 1.0f : 0.0f;
+                m.identity = m.identity && is_zero(c.accel_gain[i][j] - one) &&
+                             is_zero(c.gyro_gain[i][j] - one);
             }
         }
         return m;
@@ -72,12 +81,7 @@ template <class T> struct CalibrationModel {
         if (identity) {
             return a;
         }
-        const T d[3] = {a.x - accel_offset[0], a.y - accel_offset[1], a.z - accel_offset[2]};
-        T out[3]{};
-        for (unsigned i = 0; i < 3; ++i) {
-            out[i] = accel_gain[i][0] * d[0] + accel_gain[i][1] * d[1] + accel_gain[i][2] * d[2];
-        }
-        return {out[0], out[1], out[2]};
+        return corrected(accel_gain, a, accel_offset);
     }
     /// Corrected angular rate, rad/s.
     [[nodiscard]] constexpr fusion::Vec3<T> gyro(const Sample& s) const {
@@ -85,7 +89,7 @@ template <class T> struct CalibrationModel {
         if (identity) {
             return g;
         }
-        return {g.x - gyro_offset[0], g.y - gyro_offset[1], g.z - gyro_offset[2]};
+        return corrected(gyro_gain, g, gyro_offset);
     }
     /// The same, under the names the application loop calls (NoCalibration's interface).
     template <class U> [[nodiscard]] constexpr fusion::Vec3<T> accel(const Sample& s) const {
@@ -98,6 +102,16 @@ template <class T> struct CalibrationModel {
     }
 
   private:
+    /// gain * (v - offset)
+    static constexpr fusion::Vec3<T> corrected(const T (&gain)[3][3], const fusion::Vec3<T>& v,
+                                               const T (&offset)[3]) {
+        const T d[3] = {v.x - offset[0], v.y - offset[1], v.z - offset[2]};
+        T out[3]{};
+        for (unsigned i = 0; i < 3; ++i) {
+            out[i] = gain[i][0] * d[0] + gain[i][1] * d[1] + gain[i][2] * d[2];
+        }
+        return {out[0], out[1], out[2]};
+    }
     static constexpr bool is_zero(float v) { return !(v < 0.0f) && !(v > 0.0f); }
     static constexpr T of(float v) {
         if constexpr (std::is_same_v<T, float>) {

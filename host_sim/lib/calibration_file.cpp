@@ -210,6 +210,21 @@ bool numbers(const Value& v, const std::string& name, const std::string& key, fl
     return ok;
 }
 
+bool matrix(const Value& v, const std::string& name, const std::string& key, float (&out)[3][3],
+            std::string& error) {
+    if (v.kind != Value::Kind::Array || v.items.size() != 3) {
+        error =
+            name + ":" + std::to_string(v.line) + ": \"" + key + "\": expected 3 rows of 3 numbers";
+        return false;
+    }
+    for (std::size_t i = 0; i < 3; ++i) {
+        if (!numbers(v.items[i], name, key, out[i], error)) {
+            return false;
+        }
+    }
+    return true;
+}
+
 } // namespace
 
 std::string to_json(const Solution& s, Method method) {
@@ -222,7 +237,9 @@ std::string to_json(const Solution& s, Method method) {
     out += "  \"accel_scale\": " + array(s.scale()) + ",\n";
     out += "  \"accel_gain\": [" + array(s.gain[0]) + ", " + array(s.gain[1]) + ", " +
            array(s.gain[2]) + "],\n";
-    out += "  \"gyro_offset_dps\": " + array(s.gyro_bias_dps) + "\n";
+    out += "  \"gyro_offset_dps\": " + array(s.gyro_bias_dps) + ",\n";
+    out += "  \"gyro_gain\": [" + array(s.gyro_gain[0]) + ", " + array(s.gyro_gain[1]) + ", " +
+           array(s.gyro_gain[2]) + "]\n";
     out += "}\n";
     return out;
 }
@@ -265,18 +282,16 @@ parse_calibration(const std::string& text, const std::string& name, std::string&
     if (gain == nullptr) {
         return std::nullopt;
     }
-    if (gain->kind != Value::Kind::Array || gain->items.size() != 3) {
-        error = name + ":" + std::to_string(gain->line) +
-                ": \"accel_gain\": expected 3 rows of 3 numbers";
+    if (!matrix(*gain, name, "accel_gain", c.accel_gain, error)) {
         return std::nullopt;
-    }
-    for (std::size_t i = 0; i < 3; ++i) {
-        if (!numbers(gain->items[i], name, "accel_gain", c.accel_gain[i], error)) {
-            return std::nullopt;
-        }
     }
     const Value* gyro = member("gyro_offset_dps");
     if (gyro == nullptr || !numbers(*gyro, name, "gyro_offset_dps", c.gyro_offset_rad_s, error)) {
+        return std::nullopt;
+    }
+    // The gyro gain is optional (a file of the accelerometer alone): the identity.
+    if (const auto it = doc.members.find("gyro_gain");
+        it != doc.members.end() && !matrix(it->second, name, "gyro_gain", c.gyro_gain, error)) {
         return std::nullopt;
     }
     for (float& v : c.gyro_offset_rad_s) {

@@ -3,10 +3,11 @@
 // a small JSON object in natural units, chip axes,
 //   {"format": "imu-sim calibration", "version": 1, "method": "six-position",
 //    "accel_offset_g": [x, y, z], "accel_scale": [x, y, z],
-//    "accel_gain": [[...], [...], [...]], "gyro_offset_dps": [x, y, z]}
-// corrected accel = accel_gain * (accel - accel_offset_g), corrected gyro = gyro -
-// gyro_offset_dps (drivers/mpu6050/sensor_calibration.hpp). accel_scale (the sensitivity's
-// diagonal) is for the reader; the reader needs the offset, the gain and the gyro offset.
+//    "accel_gain": [[...], [...], [...]], "gyro_offset_dps": [x, y, z],
+//    "gyro_gain": [[...], [...], [...]]}
+// corrected accel = accel_gain * (accel - accel_offset_g), corrected gyro = gyro_gain * (gyro -
+// gyro_offset_dps) (drivers/mpu6050/sensor_calibration.hpp). accel_scale (the sensitivity's
+// diagonal) is for the reader; gyro_gain is optional (the identity when absent).
 #include <optional>
 #include <string>
 

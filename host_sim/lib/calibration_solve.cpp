@@ -6,6 +6,8 @@
 #include "drivers/mpu6050/convert.hpp"
 #include "drivers/mpu6050/registers.hpp"
 #include "drivers/mpu6050/sample.hpp"
+#include "fusion/axis_angle.hpp"
+#include "fusion/quaternion.hpp"
 #include "hal/trace/config.hpp"
 
 namespace imu_sim::calibration {
@@ -207,7 +209,148 @@ bool fit(const std::vector<Pose>& poses, std::vector<double>& p) {
     return true;
 }
 
+/// One move: the readings between two still poses and the unit gravity direction (up, sensor
+/// frame, accelerometer-corrected) at its start and end.
+struct Move {
+    std::size_t first = 0;
+    std::size_t last = 0; ///< inclusive
+    Vec up_before{};
+    Vec up_after{};
+};
+
+Vec unit(const Vec& v) {
+    const double n = norm(v);
+    return {v[0] / n, v[1] / n, v[2] / n};
+}
+
+/// The residuals of every move for the gyro gain `p` (row-major 9): the up direction of the
+/// pose before, carried through the integrated rotation, minus the pose after's (3 each).
+std::vector<double> move_residuals(const Capture& c, const std::vector<Move>& moves,
+                                   const Vec& bias_dps, const std::vector<double>& p) {
+    constexpr double kRad = 3.14159265358979323846 / 180.0;
+    const double dt = 1.0 / c.sample_rate_hz;
+    const Mat g{Vec{p[0], p[1], p[2]}, Vec{p[3], p[4], p[5]}, Vec{p[6], p[7], p[8]}};
+    std::vector<double> r;
+    r.reserve(moves.size() * 3);
+    for (const Move& m : moves) {
+        // q: the sensor frame at the move's end relative to its start (body-frame integration,
+        // the mean of two consecutive rates over each interval).
+        fusion::Quaternion<double> q = fusion::Quaternion<double>::identity();
+        for (std::size_t k = m.first; k < m.last; ++k) {
+            Vec w{};
+            for (std::size_t i = 0; i < 3; ++i) {
+                w[i] =
+                    0.5 * (c.readings[k].gyro_dps[i] + c.readings[k + 1].gyro_dps[i]) - bias_dps[i];
+            }
+            const Vec wc = apply(g, w);
+            q = q * fusion::from_rotation_vector(fusion::Vec3<double>{wc[0], wc[1], wc[2]} *
+                                                 (kRad * dt));
+        }
+        const fusion::Vec3<double> up{m.up_before[0], m.up_before[1], m.up_before[2]};
+        const fusion::Vec3<double> predicted = q.rotate_inverse(up);
+        r.push_back(predicted.x - m.up_after[0]);
+        r.push_back(predicted.y - m.up_after[1]);
+        r.push_back(predicted.z - m.up_after[2]);
+    }
+    return r;
+}
+
+/// Gauss-Newton over the 9 gain entries (numerical Jacobian), from the identity.
+bool fit_gyro(const Capture& c, const std::vector<Move>& moves, const Vec& bias_dps,
+              std::vector<double>& p) {
+    constexpr std::size_t n = 9;
+    p = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+    for (int iteration = 0; iteration < 20; ++iteration) {
+        const std::vector<double> r = move_residuals(c, moves, bias_dps, p);
+        const std::size_t m = r.size();
+        std::vector<double> jac(m * n);
+        for (std::size_t j = 0; j < n; ++j) {
+            std::vector<double> hi = p;
+            std::vector<double> lo = p;
+            const double h = 1e-6;
+            hi[j] += h;
+            lo[j] -= h;
+            const std::vector<double> rh = move_residuals(c, moves, bias_dps, hi);
+            const std::vector<double> rl = move_residuals(c, moves, bias_dps, lo);
+            for (std::size_t k = 0; k < m; ++k) {
+                jac[k * n + j] = (rh[k] - rl[k]) / (2.0 * h);
+            }
+        }
+        std::vector<double> jtj(n * n, 0.0);
+        std::vector<double> jtr(n, 0.0);
+        for (std::size_t k = 0; k < m; ++k) {
+            for (std::size_t i = 0; i < n; ++i) {
+                jtr[i] -= jac[k * n + i] * r[k];
+                for (std::size_t j = 0; j < n; ++j) {
+                    jtj[i * n + j] += jac[k * n + i] * jac[k * n + j];
+                }
+            }
+        }
+        std::vector<double> step;
+        if (!solve_linear(jtj, jtr, step, 1e-8)) {
+            return false;
+        }
+        double size = 0.0;
+        for (std::size_t i = 0; i < n; ++i) {
+            p[i] += step[i];
+            size = std::max(size, std::fabs(step[i]));
+        }
+        if (size < 1e-10) {
+            break;
+        }
+    }
+    return true;
+}
+
 } // namespace
+
+void solve_gyro_gain(const Capture& capture, const std::vector<Pose>& poses, Solution& s) {
+    s.move_residual_deg.clear();
+    if (!s.ok || capture.sample_rate_hz <= 0.0) {
+        s.gyro_note = "no accelerometer solution";
+        return;
+    }
+    std::vector<Move> moves;
+    for (std::size_t k = 0; k + 1 < poses.size(); ++k) {
+        Move m;
+        m.first = poses[k].first + poses[k].count - 1;
+        m.last = poses[k + 1].first;
+        m.up_before = unit(apply(s.gain, minus(poses[k].accel_g, s.offset_g)));
+        m.up_after = unit(apply(s.gain, minus(poses[k + 1].accel_g, s.offset_g)));
+        // A move that turns the up direction by less than 10 degrees says little.
+        const double c = m.up_before[0] * m.up_after[0] + m.up_before[1] * m.up_after[1] +
+                         m.up_before[2] * m.up_after[2];
+        if (m.last > m.first && c < std::cos(10.0 * 3.14159265358979323846 / 180.0)) {
+            moves.push_back(m);
+        }
+    }
+    if (moves.size() < kMinMoves) {
+        s.gyro_note = "gyro gain left at the identity: " + std::to_string(moves.size()) +
+                      " moves between still poses, at least " + std::to_string(kMinMoves) +
+                      " needed";
+        return;
+    }
+    std::vector<double> p;
+    std::optional<Mat> m;
+    if (fit_gyro(capture, moves, s.gyro_bias_dps, p)) {
+        s.gyro_gain = Mat{Vec{p[0], p[1], p[2]}, Vec{p[3], p[4], p[5]}, Vec{p[6], p[7], p[8]}};
+        m = inverse(s.gyro_gain);
+    }
+    if (!m) {
+        s.gyro_gain = Mat{Vec{1, 0, 0}, Vec{0, 1, 0}, Vec{0, 0, 1}};
+        s.gyro_note = "gyro gain left at the identity: the moves do not turn about enough axes";
+        return;
+    }
+    s.gyro_sensitivity = *m;
+    s.gyro_gain_fitted = true;
+    const std::vector<double> r = move_residuals(capture, moves, s.gyro_bias_dps, p);
+    for (std::size_t k = 0; k < moves.size(); ++k) {
+        const double e = std::sqrt(r[3 * k] * r[3 * k] + r[3 * k + 1] * r[3 * k + 1] +
+                                   r[3 * k + 2] * r[3 * k + 2]);
+        s.move_residual_deg.push_back(2.0 * std::asin(std::min(1.0, e / 2.0)) * 180.0 /
+                                      3.14159265358979323846);
+    }
+}
 
 Capture capture_from_samples(const SampleFile& file) {
     Capture c;
@@ -411,6 +554,7 @@ mpu6050::SensorCalibration Solution::to_driver() const {
         c.gyro_offset_rad_s[i] = static_cast<float>(gyro_bias_dps[i] * kRad);
         for (std::size_t j = 0; j < 3; ++j) {
             c.accel_gain[i][j] = static_cast<float>(gain[i][j]);
+            c.gyro_gain[i][j] = static_cast<float>(gyro_gain[i][j]);
         }
     }
     return c;

@@ -8,8 +8,11 @@
 // - a least-squares fit over any number of still poses: find the offset b and a symmetric gain G
 //   with |G (a_k - b)| = 1 g for every pose k (an ellipsoid fit, Gauss-Newton), for users who
 //   cannot hold exact faces;
-// and the gyro bias as the mean rate over every still pose. The result is the driver's
-// mpu6050::SensorCalibration (drivers/mpu6050/sensor_calibration.hpp).
+// and the gyro bias as the mean rate over every still pose; then, given the accelerometer
+// solution, the gyro's gain from the moves between consecutive still poses: the bias-corrected
+// rate integrated over a move must turn the gravity direction of one pose into the next's
+// (Tedaldi, Pretto, Menegatti, ICRA 2014; Gauss-Newton over a full 3 x 3 gain). The result is the
+// driver's mpu6050::SensorCalibration (drivers/mpu6050/sensor_calibration.hpp).
 #include <array>
 #include <cstddef>
 #include <optional>
@@ -81,6 +84,11 @@ struct Solution {
     Vec gyro_bias_dps{};             ///< mean rate over every still pose
     std::vector<double> residual_mg; ///< |gain (a_k - b)| - 1 per pose, in mg
     std::vector<int> used;           ///< poses the solution used (index into the pose list)
+    Mat gyro_gain{Vec{1, 0, 0}, Vec{0, 1, 0}, Vec{0, 0, 1}};        ///< corrected = gain (w - bias)
+    Mat gyro_sensitivity{Vec{1, 0, 0}, Vec{0, 1, 0}, Vec{0, 0, 1}}; ///< its inverse
+    bool gyro_gain_fitted = false;
+    std::string gyro_note;                 ///< why the gyro gain was left at the identity
+    std::vector<double> move_residual_deg; ///< per move: gravity predicted vs measured, deg
     [[nodiscard]] Vec scale() const {
         return {sensitivity[0][0], sensitivity[1][1], sensitivity[2][2]};
     }
@@ -89,6 +97,12 @@ struct Solution {
 
 /// Solves from detected poses. No still pose at all: not ok, with the error saying so.
 Solution solve(const std::vector<Pose>& poses, Method method);
+
+/// Fits the gyro gain of an accelerometer solution (`solution.ok`) from the moves between
+/// consecutive poses of `capture` (at least kMinMoves, turning about more than one axis);
+/// otherwise leaves the identity and says why in `gyro_note`.
+void solve_gyro_gain(const Capture& capture, const std::vector<Pose>& poses, Solution& solution);
+inline constexpr std::size_t kMinMoves = 6;
 
 /// The inverse of a 3 x 3 matrix; nullopt when it is (nearly) singular.
 std::optional<Mat> inverse(const Mat& m);

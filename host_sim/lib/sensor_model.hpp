@@ -62,6 +62,8 @@ class SensorModel {
     /// noise; what a calibration should find (gen --truth writes them).
     [[nodiscard]] const double (&accel_matrix() const)[3][3] { return accel_matrix_.m; }
     [[nodiscard]] fusion::Vec3<double> accel_offset_g() const { return accel_bias_g_; }
+    /// The gyro's sensitivity matrix: reading = matrix * w + bias (deg/s), row-major.
+    [[nodiscard]] const double (&gyro_matrix() const)[3][3] { return gyro_matrix_.m; }
 
   private:
     static constexpr double kRad = fusion::pi_v<double> / 180.0;

@@ -49,6 +49,9 @@ SensorCalibration example() {
     c.gyro_offset_rad_s[0] = 0.03f;
     c.gyro_offset_rad_s[1] = -0.02f;
     c.gyro_offset_rad_s[2] = 0.01f;
+    const float gyro_gain[3][3] = {
+        {0.991f, 0.002f, 0.0f}, {0.0f, 1.013f, -0.004f}, {0.003f, 0.0f, 1.006f}};
+    std::memcpy(c.gyro_gain, gyro_gain, sizeof gyro_gain);
     return c;
 }
 
@@ -103,12 +106,24 @@ TEST(SensorCalibration, AppliesGainTimesAccelMinusOffsetAndSubtractsTheGyroOffse
             EXPECT_NEAR(got_f[i], expected[i], 4e-6) << "seed 20240601 sample " << n;
             EXPECT_NEAR(got_q[i], expected[i], 4e-7) << "seed 20240601 sample " << n;
         }
-        const auto g = s.gyro_rad_s();
+        // The gyro against a double oracle from the raw values (500 dps: 65.5 LSB per deg/s).
+        double w[3];
+        for (int i = 0; i < 3; ++i) {
+            w[i] = static_cast<double>(s.raw.gyro[i]) / 65.5 * (kPi / 180.0) -
+                   static_cast<double>(c.gyro_offset_rad_s[i]);
+        }
         const auto fg = f.gyro(s);
-        EXPECT_FLOAT_EQ(fg.x, g.x - c.gyro_offset_rad_s[0]);
-        const double gz_rad_s = static_cast<double>(s.raw.gyro[2]) / 65.5 * (kPi / 180.0);
-        EXPECT_NEAR(q.gyro(s).z.to_double(), gz_rad_s - static_cast<double>(c.gyro_offset_rad_s[2]),
-                    2e-7);
+        const auto qg = q.gyro(s);
+        const double got_fg[3] = {fg.x, fg.y, fg.z};
+        const double got_qg[3] = {qg.x.to_double(), qg.y.to_double(), qg.z.to_double()};
+        for (int i = 0; i < 3; ++i) {
+            double want = 0.0;
+            for (int j = 0; j < 3; ++j) {
+                want += static_cast<double>(c.gyro_gain[i][j]) * w[j];
+            }
+            EXPECT_NEAR(got_fg[i], want, 3e-6) << "seed 20240601 sample " << n;
+            EXPECT_NEAR(got_qg[i], want, 4e-7) << "seed 20240601 sample " << n;
+        }
     }
 }
 

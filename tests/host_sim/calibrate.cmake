@@ -59,8 +59,9 @@ add_test(NAME imu_sim.replay.malformed_calibration
                  -P ${PROJECT_SOURCE_DIR}/toolchain/run_expect.cmake)
 set_tests_properties(imu_sim.replay.malformed_calibration PROPERTIES FIXTURES_REQUIRED cal_six)
 
-# End to end: calibrate, then the smooth walkthrough seeds 1-10 with the same sensor.
+# End to end: calibrate, then the smooth walkthrough seeds 1-10 with the same sensor: on
+# average within 0.2 degrees of the ideal sensor's inclination RMSE.
 add_test(NAME imu_sim.calibrate.e2e_smooth_inclination
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/calibrate_e2e.sh $<TARGET_FILE:imu-sim>
-                 ${_cal_dir}/e2e 0.8)
+                 ${_cal_dir}/e2e 0.2)
 set_tests_properties(imu_sim.calibrate.e2e_smooth_inclination PROPERTIES TIMEOUT 300)

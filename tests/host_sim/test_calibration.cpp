@@ -19,6 +19,7 @@ struct Simulated {
     cal::Capture capture;
     double offset_g[3];
     double matrix[3][3];
+    double gyro_matrix[3][3];
     double mean_gyro_bias_dps[3];
 };
 
@@ -54,6 +55,7 @@ Simulated six_position(std::uint64_t seed, std::uint64_t sensor_seed, double dur
         out.mean_gyro_bias_dps[i] = bias[i] / static_cast<double>(file.rows.size());
         for (int j = 0; j < 3; ++j) {
             out.matrix[i][j] = g->model().accel_matrix()[i][j];
+            out.gyro_matrix[i][j] = g->model().gyro_matrix()[i][j];
         }
     }
     return out;
@@ -120,6 +122,44 @@ TEST(CalibrationGyro, TheBiasIsTheMeanRateOverTheStillPoses) {
     }
 }
 
+TEST(CalibrationGyro, TheGainFromTheMovesBetweenPosesIsTheSimulatorsSensitivity) {
+    for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+        const Simulated sim = six_position(seed, 400 + seed);
+        const auto poses = cal::detect_poses(sim.capture);
+        cal::Solution s = cal::solve(poses, cal::Method::SixPosition);
+        ASSERT_TRUE(s.ok) << s.error;
+        cal::solve_gyro_gain(sim.capture, poses, s);
+        ASSERT_TRUE(s.gyro_gain_fitted) << s.gyro_note;
+        EXPECT_EQ(s.move_residual_deg.size(), 17U);
+        double worst = 0.0;
+        for (std::size_t i = 0; i < 3; ++i) {
+            EXPECT_NEAR(s.gyro_sensitivity[i][i] / sim.gyro_matrix[i][i], 1.0, 2e-3)
+                << "seed " << seed << " axis " << i;
+            worst =
+                std::max(worst, std::fabs(s.gyro_sensitivity[i][i] / sim.gyro_matrix[i][i] - 1.0));
+            for (std::size_t j = 0; j < 3; ++j) {
+                EXPECT_NEAR(s.gyro_sensitivity[i][j], sim.gyro_matrix[i][j], 2e-3)
+                    << "seed " << seed << " (" << i << ", " << j << ")";
+            }
+        }
+        std::printf("gyro gain seed %llu: scale error %.4f %%\n",
+                    static_cast<unsigned long long>(seed), worst * 1e2);
+    }
+}
+
+TEST(CalibrationGyro, TooFewMovesLeaveTheGainAtTheIdentityAndSaySo) {
+    const Simulated sim = six_position(1, 7, 20.0);
+    const auto poses = cal::detect_poses(sim.capture);
+    cal::Solution s = cal::solve(poses, cal::Method::SixPosition);
+    s.ok = true; // as if the accelerometer were solved (uncorrected): the gyro needs moves
+    s.gain = cal::Mat{cal::Vec{1, 0, 0}, cal::Vec{0, 1, 0}, cal::Vec{0, 0, 1}};
+    cal::solve_gyro_gain(sim.capture, poses, s);
+    EXPECT_FALSE(s.gyro_gain_fitted);
+    EXPECT_EQ(s.gyro_note, "gyro gain left at the identity: 2 moves between still poses, at "
+                           "least 6 needed");
+    EXPECT_EQ(s.gyro_gain[0][0], 1.0);
+}
+
 TEST(CalibrationSixPosition, ReportsTheMissingFaces) {
     // Rest (+z), +x and +y by 20 s: -x, -y and -z are missing.
     const Simulated sim = six_position(1, 7, 20.0);
@@ -164,6 +204,7 @@ TEST(CalibrationFile, RoundTripsThroughItsJson) {
         for (int j = 0; j < 3; ++j) {
             // Nine digits of the double solution, read back as float: within one float ulp.
             EXPECT_NEAR(c->accel_gain[i][j], want.accel_gain[i][j], 2.5e-7);
+            EXPECT_NEAR(c->gyro_gain[i][j], want.gyro_gain[i][j], 2.5e-7);
         }
     }
 }
