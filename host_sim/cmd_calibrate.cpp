@@ -104,12 +104,14 @@ int run(const std::vector<std::string>& args) {
         return parser.failure(in + ": " + solution.error);
     }
     print_poses(*capture, poses, solution);
+    if (solution.ok) {
+        print_solution(solution, method);
+    }
     std::printf("gyro offset dps     %+.4f %+.4f %+.4f\n", solution.gyro_bias_dps[0],
                 solution.gyro_bias_dps[1], solution.gyro_bias_dps[2]);
     if (!solution.ok) {
         return parser.failure(in + ": " + solution.error);
     }
-    print_solution(solution, method);
     if (solution.gyro_gain_fitted) {
         double worst = 0.0;
         for (const double r : solution.move_residual_deg) {
@@ -131,6 +133,7 @@ int run(const std::vector<std::string>& args) {
 }
 
 const bool registered = imu_sim::register_command(
-    {"calibrate", "accel offsets/scales and gyro bias from still poses -> CAL.json", &run});
+    {"calibrate",
+     "accel and gyro offsets, scales and cross-axis terms from still poses -> CAL.json", &run});
 
 } // namespace

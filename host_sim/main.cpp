@@ -1,6 +1,7 @@
 // imu-sim: the host-side tool. Each subcommand lives in its own host_sim/cmd_*.cpp and registers
 // itself (host_sim/lib/command.hpp); this file dispatches, and checks that what a command wrote
 // to standard output really got there (a full disk or /dev/full is an error, exit status 1).
+#include <algorithm>
 #include <cstdio>
 #include <cstring>
 #include <optional>
@@ -17,10 +18,15 @@ void print_usage(std::FILE* out) {
     std::fprintf(out, "usage: imu-sim COMMAND [ARGS...]\n"
                       "       imu-sim --version\n"
                       "commands:\n");
+    // The names in a column wide enough for the longest and two spaces after it.
+    int width = 4; // "help"
     for (const auto& command : imu_sim::commands()) {
-        std::fprintf(out, "  %-9s %s\n", command.name, command.summary);
+        width = std::max(width, static_cast<int>(std::strlen(command.name)));
     }
-    std::fprintf(out, "  %-9s %s\n", "help", "help COMMAND: the options of one command");
+    for (const auto& command : imu_sim::commands()) {
+        std::fprintf(out, "  %-*s  %s\n", width, command.name, command.summary);
+    }
+    std::fprintf(out, "  %-*s  %s\n", width, "help", "help COMMAND: the options of one command");
     std::fprintf(out, "exit status: 0 success, 1 the work failed (bad data, I/O), 2 usage error\n");
 }
 

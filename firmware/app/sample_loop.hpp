@@ -141,7 +141,6 @@ class SampleLoop {
     Sensor sensor_;
     Filters filters_;
     FilterSettings filter_settings_;
-    Calibration calibration_{};
     std::uint32_t period_us_;
     std::uint8_t attempts_;
     std::uint32_t samples_ = 0;
@@ -151,6 +150,8 @@ class SampleLoop {
     mpu6050::Sample last_{}; ///< the last sample read (its sensor values go out on request)
     bool have_last_ = false;
     std::uint8_t pending_flags_ = 0;
+    /// Last, so that the empty NoCalibration takes a byte of the tail padding, not more RAM.
+    Calibration calibration_{};
 };
 
 } // namespace app

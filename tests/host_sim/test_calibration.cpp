@@ -108,6 +108,16 @@ TEST(CalibrationFit, FindsTheOffsetsAndScalesFromRandomPosesAlone) {
         ASSERT_GE(random.size(), 12U) << "seed " << seed;
         const cal::Solution s = cal::solve(random, cal::Method::Fit);
         expect_matches_truth(s, sim, "fit", seed);
+        double worst_offset = 0.0;
+        double worst_scale = 0.0;
+        for (std::size_t i = 0; i < 3 && s.ok; ++i) {
+            worst_offset = std::max(worst_offset, std::fabs(s.offset_g[i] - sim.offset_g[i]));
+            worst_scale = std::max(worst_scale,
+                                   std::fabs(s.sensitivity[i][i] / sim.matrix[i][i] - 1.0));
+        }
+        std::printf("fit seed %llu (%zu poses): offset error %.3f mg, scale error %.4f %%\n",
+                    static_cast<unsigned long long>(seed), random.size(), worst_offset * 1e3,
+                    worst_scale * 1e2);
         for (const double r : s.residual_mg) {
             EXPECT_LT(std::fabs(r), 1.0) << "seed " << seed;
         }
