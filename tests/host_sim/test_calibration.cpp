@@ -112,8 +112,8 @@ TEST(CalibrationFit, FindsTheOffsetsAndScalesFromRandomPosesAlone) {
         double worst_scale = 0.0;
         for (std::size_t i = 0; i < 3 && s.ok; ++i) {
             worst_offset = std::max(worst_offset, std::fabs(s.offset_g[i] - sim.offset_g[i]));
-            worst_scale = std::max(worst_scale,
-                                   std::fabs(s.sensitivity[i][i] / sim.matrix[i][i] - 1.0));
+            worst_scale =
+                std::max(worst_scale, std::fabs(s.sensitivity[i][i] / sim.matrix[i][i] - 1.0));
         }
         std::printf("fit seed %llu (%zu poses): offset error %.3f mg, scale error %.4f %%\n",
                     static_cast<unsigned long long>(seed), random.size(), worst_offset * 1e3,
