@@ -159,7 +159,57 @@ std::vector<double> fit_residuals(const std::vector<Pose>& poses, const std::vec
     return r;
 }
 
-/// Gauss-Newton on |G (a_k - b)| - 1 (numerical Jacobian; the problem is small and smooth).
+/// Gauss-Newton from `p` on the residuals `f(p)` (a numerical Jacobian by central differences:
+/// the problems here are small and smooth): at most `iterations` steps, until no parameter
+/// moves by more than `tolerance`. False when the normal equations are singular (the data do
+/// not determine the parameters).
+template <class Residuals>
+bool gauss_newton(const Residuals& f, std::vector<double>& p, int iterations, double tolerance,
+                  double tiny) {
+    const std::size_t n = p.size();
+    for (int iteration = 0; iteration < iterations; ++iteration) {
+        const std::vector<double> r = f(p);
+        const std::size_t m = r.size();
+        std::vector<double> jac(m * n);
+        for (std::size_t j = 0; j < n; ++j) {
+            std::vector<double> hi = p;
+            std::vector<double> lo = p;
+            const double h = 1e-6;
+            hi[j] += h;
+            lo[j] -= h;
+            const std::vector<double> rh = f(hi);
+            const std::vector<double> rl = f(lo);
+            for (std::size_t k = 0; k < m; ++k) {
+                jac[k * n + j] = (rh[k] - rl[k]) / (2.0 * h);
+            }
+        }
+        std::vector<double> jtj(n * n, 0.0);
+        std::vector<double> jtr(n, 0.0);
+        for (std::size_t k = 0; k < m; ++k) {
+            for (std::size_t i = 0; i < n; ++i) {
+                jtr[i] -= jac[k * n + i] * r[k];
+                for (std::size_t j = 0; j < n; ++j) {
+                    jtj[i * n + j] += jac[k * n + i] * jac[k * n + j];
+                }
+            }
+        }
+        std::vector<double> step;
+        if (!solve_linear(jtj, jtr, step, tiny)) {
+            return false;
+        }
+        double size = 0.0;
+        for (std::size_t i = 0; i < n; ++i) {
+            p[i] += step[i];
+            size = std::max(size, std::fabs(step[i]));
+        }
+        if (size < tolerance) {
+            break;
+        }
+    }
+    return true;
+}
+
+/// The ellipsoid fit: |G (a_k - b)| - 1 over the poses, from b = 0 and G = I / mean |a|.
 bool fit(const std::vector<Pose>& poses, std::vector<double>& p) {
     double mean_norm = 0.0;
     for (const Pose& pose : poses) {
@@ -167,46 +217,8 @@ bool fit(const std::vector<Pose>& poses, std::vector<double>& p) {
     }
     p.assign(kFitParams, 0.0);
     p[3] = p[4] = p[5] = 1.0 / mean_norm;
-    for (int iteration = 0; iteration < 50; ++iteration) {
-        const std::vector<double> r = fit_residuals(poses, p);
-        const std::size_t m = r.size();
-        std::vector<double> jac(m * kFitParams);
-        for (std::size_t j = 0; j < kFitParams; ++j) {
-            std::vector<double> hi = p;
-            std::vector<double> lo = p;
-            const double h = 1e-6;
-            hi[j] += h;
-            lo[j] -= h;
-            const std::vector<double> rh = fit_residuals(poses, hi);
-            const std::vector<double> rl = fit_residuals(poses, lo);
-            for (std::size_t k = 0; k < m; ++k) {
-                jac[k * kFitParams + j] = (rh[k] - rl[k]) / (2.0 * h);
-            }
-        }
-        std::vector<double> jtj(kFitParams * kFitParams, 0.0);
-        std::vector<double> jtr(kFitParams, 0.0);
-        for (std::size_t k = 0; k < m; ++k) {
-            for (std::size_t i = 0; i < kFitParams; ++i) {
-                jtr[i] -= jac[k * kFitParams + i] * r[k];
-                for (std::size_t j = 0; j < kFitParams; ++j) {
-                    jtj[i * kFitParams + j] += jac[k * kFitParams + i] * jac[k * kFitParams + j];
-                }
-            }
-        }
-        std::vector<double> step;
-        if (!solve_linear(jtj, jtr, step, 1e-10)) {
-            return false;
-        }
-        double size = 0.0;
-        for (std::size_t i = 0; i < kFitParams; ++i) {
-            p[i] += step[i];
-            size = std::max(size, std::fabs(step[i]));
-        }
-        if (size < 1e-12) {
-            break;
-        }
-    }
-    return true;
+    return gauss_newton([&](const std::vector<double>& q) { return fit_residuals(poses, q); }, p,
+                        50, 1e-12, 1e-10);
 }
 
 /// One move: the readings between two still poses and the unit gravity direction (up, sensor
@@ -255,51 +267,13 @@ std::vector<double> move_residuals(const Capture& c, const std::vector<Move>& mo
     return r;
 }
 
-/// Gauss-Newton over the 9 gain entries (numerical Jacobian), from the identity.
+/// The gyro gain from the identity.
 bool fit_gyro(const Capture& c, const std::vector<Move>& moves, const Vec& bias_dps,
               std::vector<double>& p) {
-    constexpr std::size_t n = 9;
     p = {1, 0, 0, 0, 1, 0, 0, 0, 1};
-    for (int iteration = 0; iteration < 20; ++iteration) {
-        const std::vector<double> r = move_residuals(c, moves, bias_dps, p);
-        const std::size_t m = r.size();
-        std::vector<double> jac(m * n);
-        for (std::size_t j = 0; j < n; ++j) {
-            std::vector<double> hi = p;
-            std::vector<double> lo = p;
-            const double h = 1e-6;
-            hi[j] += h;
-            lo[j] -= h;
-            const std::vector<double> rh = move_residuals(c, moves, bias_dps, hi);
-            const std::vector<double> rl = move_residuals(c, moves, bias_dps, lo);
-            for (std::size_t k = 0; k < m; ++k) {
-                jac[k * n + j] = (rh[k] - rl[k]) / (2.0 * h);
-            }
-        }
-        std::vector<double> jtj(n * n, 0.0);
-        std::vector<double> jtr(n, 0.0);
-        for (std::size_t k = 0; k < m; ++k) {
-            for (std::size_t i = 0; i < n; ++i) {
-                jtr[i] -= jac[k * n + i] * r[k];
-                for (std::size_t j = 0; j < n; ++j) {
-                    jtj[i * n + j] += jac[k * n + i] * jac[k * n + j];
-                }
-            }
-        }
-        std::vector<double> step;
-        if (!solve_linear(jtj, jtr, step, 1e-8)) {
-            return false;
-        }
-        double size = 0.0;
-        for (std::size_t i = 0; i < n; ++i) {
-            p[i] += step[i];
-            size = std::max(size, std::fabs(step[i]));
-        }
-        if (size < 1e-10) {
-            break;
-        }
-    }
-    return true;
+    return gauss_newton(
+        [&](const std::vector<double>& q) { return move_residuals(c, moves, bias_dps, q); }, p, 20,
+        1e-10, 1e-8);
 }
 
 } // namespace
