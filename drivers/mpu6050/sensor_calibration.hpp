@@ -50,23 +50,34 @@ struct NoCalibration {
 template <class T> struct CalibrationModel {
     static_assert(std::is_same_v<T, float> || std::is_same_v<T, fusion::fixed::Q24>,
                   "float or fixed::Q24");
-    T accel_offset[3]{};
-    T accel_gain[3][3]{};
-    T gyro_offset[3]{};
-    T gyro_gain[3][3]{};
-    bool identity = true; ///< true: accel() and gyro() return the raw conversion unchanged
+    /// gain * (v - offset), in T.
+    struct Affine {
+        T gain[3][3]{};
+        T offset[3]{};
+        [[nodiscard]] constexpr fusion::Vec3<T> apply(const fusion::Vec3<T>& v) const {
+            const T d[3] = {v.x - offset[0], v.y - offset[1], v.z - offset[2]};
+            T out[3]{};
+            for (unsigned i = 0; i < 3; ++i) {
+                out[i] = gain[i][0] * d[0] + gain[i][1] * d[1] + gain[i][2] * d[2];
+            }
+            return {out[0], out[1], out[2]};
+        }
+    };
+    Affine accel_correction{}; ///< g
+    Affine gyro_correction{};  ///< rad/s
+    bool identity = true;      ///< true: accel() and gyro() return the raw conversion unchanged
 
     [[nodiscard]] static constexpr CalibrationModel from(const SensorCalibration& c) {
         CalibrationModel m;
         m.identity = true;
         for (unsigned i = 0; i < 3; ++i) {
-            m.accel_offset[i] = of(c.accel_offset_g[i]);
-            m.gyro_offset[i] = of(c.gyro_offset_rad_s[i]);
+            m.accel_correction.offset[i] = of(c.accel_offset_g[i]);
+            m.gyro_correction.offset[i] = of(c.gyro_offset_rad_s[i]);
             m.identity =
                 m.identity && is_zero(c.accel_offset_g[i]) && is_zero(c.gyro_offset_rad_s[i]);
             for (unsigned j = 0; j < 3; ++j) {
-                m.accel_gain[i][j] = of(c.accel_gain[i][j]);
-                m.gyro_gain[i][j] = of(c.gyro_gain[i][j]);
+                m.accel_correction.gain[i][j] = of(c.accel_gain[i][j]);
+                m.gyro_correction.gain[i][j] = of(c.gyro_gain[i][j]);
                 const float one = i == j ? 1.0f : 0.0f;
                 m.identity = m.identity && is_zero(c.accel_gain[i][j] - one) &&
                              is_zero(c.gyro_gain[i][j] - one);
@@ -81,7 +92,7 @@ template <class T> struct CalibrationModel {
         if (identity) {
             return a;
         }
-        return corrected(accel_gain, a, accel_offset);
+        return accel_correction.apply(a);
     }
     /// Corrected angular rate, rad/s.
     [[nodiscard]] constexpr fusion::Vec3<T> gyro(const Sample& s) const {
@@ -89,7 +100,7 @@ template <class T> struct CalibrationModel {
         if (identity) {
             return g;
         }
-        return corrected(gyro_gain, g, gyro_offset);
+        return gyro_correction.apply(g);
     }
     /// The same, under the names the application loop calls (NoCalibration's interface).
     template <class U> [[nodiscard]] constexpr fusion::Vec3<T> accel(const Sample& s) const {
@@ -102,16 +113,6 @@ template <class T> struct CalibrationModel {
     }
 
   private:
-    /// gain * (v - offset)
-    static constexpr fusion::Vec3<T> corrected(const T (&gain)[3][3], const fusion::Vec3<T>& v,
-                                               const T (&offset)[3]) {
-        const T d[3] = {v.x - offset[0], v.y - offset[1], v.z - offset[2]};
-        T out[3]{};
-        for (unsigned i = 0; i < 3; ++i) {
-            out[i] = gain[i][0] * d[0] + gain[i][1] * d[1] + gain[i][2] * d[2];
-        }
-        return {out[0], out[1], out[2]};
-    }
     static constexpr bool is_zero(float v) { return !(v < 0.0f) && !(v > 0.0f); }
     static constexpr T of(float v) {
         if constexpr (std::is_same_v<T, float>) {

@@ -180,14 +180,8 @@ class SixPositionMotion final : public Motion {
     static constexpr double kHold_s = 3.0;
     static constexpr std::size_t kRandomPoses = 12;
 
-    explicit SixPositionMotion(const ScenarioOptions& o) : rest_s_{std::max(o.rest_s, kHold_s)} {
-        const double quarter = kPi / 2.0;
-        keys_ = {Q::identity(),
-                 fusion::from_axis_angle(vec(0, 1, 0), -quarter), // +x up
-                 fusion::from_axis_angle(vec(1, 0, 0), quarter),  // +y up
-                 fusion::from_axis_angle(vec(0, 1, 0), quarter),  // -x up
-                 fusion::from_axis_angle(vec(1, 0, 0), -quarter), // -y up
-                 fusion::from_axis_angle(vec(1, 0, 0), kPi)};     // -z up
+    explicit SixPositionMotion(const ScenarioOptions& o)
+        : rest_s_{std::max(o.rest_s, kHold_s)}, keys_{faces()} {
         std::mt19937_64 rng(o.seed ^ 0x6C62272E07BB0142ULL);
         std::normal_distribution<double> unit(0.0, 1.0);
         for (std::size_t i = 0; i < kRandomPoses; ++i) {
@@ -206,6 +200,17 @@ class SixPositionMotion final : public Motion {
     }
 
   private:
+    /// Sensor -> earth with +z (the rest), +x, +y, -x, -y and -z up.
+    static std::vector<Q> faces() {
+        const double quarter = kPi / 2.0;
+        return {Q::identity(),
+                fusion::from_axis_angle(vec(0, 1, 0), -quarter), // +x up
+                fusion::from_axis_angle(vec(1, 0, 0), quarter),  // +y up
+                fusion::from_axis_angle(vec(0, 1, 0), quarter),  // -x up
+                fusion::from_axis_angle(vec(1, 0, 0), -quarter), // -y up
+                fusion::from_axis_angle(vec(1, 0, 0), kPi)};     // -z up
+    }
+
     Q orientation_at(double t_s) const {
         if (t_s <= rest_s_) {
             return keys_[0];
