@@ -117,14 +117,10 @@ int run(const std::vector<std::string>& args) {
         !imu_sim::cli::get_number(*parsed, "seconds", seconds, error, 1e-3, 1e9)) {
         return parser.usage_error(error);
     }
-    if (!imu_sim::is_supported_baud(static_cast<unsigned>(baud))) {
-        return parser.usage_error("--baud: expected a standard rate (9600, 115200, 921600, "
-                                  "...), got '" +
-                                  std::to_string(baud) + "'");
+    if (const auto why = imu_sim::baud_error(baud)) {
+        return parser.usage_error(*why);
     }
-    options.mode = mode == "text"     ? imu_sim::decode::StreamMode::Text
-                   : mode == "binary" ? imu_sim::decode::StreamMode::Binary
-                                      : imu_sim::decode::StreamMode::Auto;
+    options.mode = imu_sim::decode::stream_mode(mode);
     options.baud = static_cast<unsigned>(baud);
     options.commands = parsed->get_all("command");
     if (parsed->has("count")) {

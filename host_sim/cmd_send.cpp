@@ -40,9 +40,8 @@ int run(const std::vector<std::string>& args) {
                                   3600.0)) {
         return parser.usage_error(error);
     }
-    if (!imu_sim::is_supported_baud(static_cast<unsigned>(baud))) {
-        return parser.usage_error("--baud: expected a standard rate, got '" + std::to_string(baud) +
-                                  "'");
+    if (const auto why = imu_sim::baud_error(baud)) {
+        return parser.usage_error(*why);
     }
     options.baud = static_cast<unsigned>(baud);
     if (!imu_sim::is_serial_path(options.input)) {

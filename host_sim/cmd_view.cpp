@@ -46,12 +46,6 @@ constexpr std::size_t kReplayBacklog = 256U << 10U;
 /// A replay waits at most this long between two rows (a device pause, a restart's jump back).
 constexpr double kMaxReplayGapS = 1.0;
 
-imu_sim::decode::StreamMode stream_mode(const std::string& name) {
-    return name == "text"     ? imu_sim::decode::StreamMode::Text
-           : name == "binary" ? imu_sim::decode::StreamMode::Binary
-                              : imu_sim::decode::StreamMode::Auto;
-}
-
 std::string row_json(const imu_sim::EstimateRow& r) {
     char buf[160];
     std::snprintf(buf, sizeof buf, R"({"t_s":%.6f,"q":[%.17g,%.17g,%.17g,%.17g]})", r.t_s, r.qw,
@@ -187,7 +181,7 @@ int serve_live(imu_sim::http::Server& server, const imu_sim::cli::Parser& parser
     };
     imu_sim::decode::DecodeOptions options;
     options.input = s.input;
-    options.mode = stream_mode(s.mode);
+    options.mode = imu_sim::decode::stream_mode(s.mode);
     options.baud = s.baud;
     options.stop = &g_stop;
     if (s.seconds > 0.0) {
@@ -284,10 +278,8 @@ int run(const std::vector<std::string>& args) {
         !imu_sim::cli::get_number(*parsed, "seconds", s.seconds, error, 1e-3, 1e9)) {
         return parser.usage_error(error);
     }
-    if (!imu_sim::is_supported_baud(static_cast<unsigned>(baud))) {
-        return parser.usage_error("--baud: expected a standard rate (9600, 115200, 921600, "
-                                  "...), got '" +
-                                  std::to_string(baud) + "'");
+    if (const auto why = imu_sim::baud_error(baud)) {
+        return parser.usage_error(*why);
     }
     s.baud = static_cast<unsigned>(baud);
     if (!parsed->positionals().empty()) {
@@ -300,7 +292,7 @@ int run(const std::vector<std::string>& args) {
     if (capture) {
         imu_sim::decode::DecodeOptions options;
         options.input = s.input;
-        options.mode = stream_mode(s.mode);
+        options.mode = imu_sim::decode::stream_mode(s.mode);
         decoded = imu_sim::decode::run_decode(options);
         if (!decoded.error.empty()) {
             return parser.failure(decoded.error);

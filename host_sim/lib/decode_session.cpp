@@ -292,6 +292,12 @@ const char* to_string(StreamMode mode) {
     return "auto";
 }
 
+StreamMode stream_mode(const std::string& name) {
+    return name == "text"     ? StreamMode::Text
+           : name == "binary" ? StreamMode::Binary
+                              : StreamMode::Auto;
+}
+
 DecodeRun run_decode(const DecodeOptions& options) {
     DecodeRun run;
     StreamDecoder session(options.mode, run, options);

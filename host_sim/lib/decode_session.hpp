@@ -25,6 +25,9 @@ enum class StreamMode { Binary, Text, Auto };
 
 /// "binary", "text" or "auto".
 const char* to_string(StreamMode mode);
+/// The mode of one of those names (anything else: Auto; the commands' --mode choices are
+/// checked before).
+StreamMode stream_mode(const std::string& name);
 
 /// A command for the device and what came back.
 struct CommandReply {

@@ -62,6 +62,14 @@ bool is_supported_baud(unsigned baud) {
     return baud_constant(baud).has_value();
 }
 
+std::optional<std::string> baud_error(long long baud) {
+    if (baud > 0 && baud <= 0xFFFFFFFFLL && is_supported_baud(static_cast<unsigned>(baud))) {
+        return std::nullopt;
+    }
+    return "--baud: expected a standard rate (9600, 115200, 921600, ...), got '" +
+           std::to_string(baud) + "'";
+}
+
 std::optional<SerialPort> SerialPort::open(const std::string& path, unsigned baud,
                                            std::string& error) {
     const auto speed = baud_constant(baud);

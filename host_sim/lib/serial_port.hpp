@@ -28,6 +28,9 @@ bool is_serial_path(const std::string& path);
 /// The baud rates termios offers here (1200 .. 4000000); false for others.
 bool is_supported_baud(unsigned baud);
 
+/// The usage error of a --baud value termios does not offer, or nullopt when it does.
+std::optional<std::string> baud_error(long long baud);
+
 class SerialPort {
   public:
     /// Opens `path` for reading and writing, raw 8N1 at `baud`. nullopt with `error` set on
