@@ -196,6 +196,36 @@ template <class Bus, class Clock> class Mpu6050 {
         }
         return verify_offsets();
     }
+    /// Accelerometer offset registers: each axis moved by -delta[i] (+-16 g LSB, 2048 per g;
+    /// bit 0, which the part keeps for itself, preserved) from the value the part holds now (its
+    /// factory trim, or an earlier change). Kept and re-written after every reset like the gyro
+    /// offsets. The registers are the family's (0x06.. on the MPU-6050, 0x77.. on the 6500
+    /// class); a part of unknown family is refused (Unsupported) and nothing is written.
+    Status adjust_accel_offsets(const std::int16_t (&delta)[3]) {
+        if (state_ != BringUpState::Ready) {
+            return fail(ErrorCode::NotReady);
+        }
+        if (device_.family == Family::Unknown) {
+            return fail(ErrorCode::Unsupported, addr(Reg::WHO_AM_I), device_.who_am_i);
+        }
+        for (unsigned i = 0; i < 3; ++i) {
+            std::uint8_t b[2];
+            if (const Status s = io_.read(accel_offset_reg(i), b, 2); !s.ok()) {
+                return s;
+            }
+            const std::int16_t now = be16(b[0], b[1]);
+            const std::int32_t moved = std::int32_t{now} - delta[i];
+            const std::int32_t clamped = moved > 32766 ? 32766 : (moved < -32768 ? -32768 : moved);
+            accel_trim_[i] = static_cast<std::int16_t>((clamped & ~1) | (now & 1));
+        }
+        have_accel_trim_ = true;
+        if (const Status s = write_offsets(); !s.ok()) {
+            return s;
+        }
+        return verify_offsets();
+    }
+    [[nodiscard]] bool has_accel_trim() const { return have_accel_trim_; }
+    [[nodiscard]] const std::int16_t (&accel_trim() const)[3] { return accel_trim_; }
     [[nodiscard]] bool has_gyro_offsets() const { return have_offsets_; }
     [[nodiscard]] const std::int16_t (&gyro_offsets() const)[3] { return offsets_; }
 
@@ -208,6 +238,12 @@ template <class Bus, class Clock> class Mpu6050 {
     /// The factory-trim self-test on a ready MPU-6050-family device; `samples` readings are
     /// averaged for each phase. The configuration is restored and verified afterwards.
     Result<SelfTestReport> self_test(std::uint16_t samples = 50);
+    /// Which frame measure_still() gathers in: the chip's (for its offset registers) or the
+    /// board's (after the remap: the frame of the delivered samples and of the calibration).
+    enum class Axes : std::uint8_t { Chip, Board };
+    /// `options.samples` reads at the sample period, checked for stillness (calibration.hpp);
+    /// Moving, with the reason in the error's value, when the sensor was not still.
+    Result<StillWindow> measure_still(const CalibrationOptions& options, Axes axes);
     /// Gyro bias at rest into the gyro offset registers; refuses, with the reason, when moving.
     Result<GyroCalibration> calibrate_gyro_bias(const CalibrationOptions& options = {});
 
@@ -307,29 +343,71 @@ template <class Bus, class Clock> class Mpu6050 {
     Result<bool> self_test_average(std::uint16_t n, float (&accel)[3], float (&gyro)[3]);
     Status write_self_test_registers(const std::uint8_t (&values)[4]);
 
-    Status write_offsets() {
-        std::uint8_t bytes[6];
-        for (std::size_t i = 0; i < 3; ++i) {
-            const auto u = static_cast<std::uint16_t>(offsets_[i]);
-            bytes[2 * i] = static_cast<std::uint8_t>(u >> 8);
-            bytes[2 * i + 1] = static_cast<std::uint8_t>(u & 0xFFu);
-        }
-        return io_.write_burst(Reg::XG_OFFS_USRH, bytes, 6);
+    /// The accelerometer offset register of axis i on this part's family.
+    [[nodiscard]] Reg accel_offset_reg(unsigned i) const {
+        constexpr Reg k6050[3] = {Reg::XA_OFFS_H, Reg::YA_OFFS_H, Reg::ZA_OFFS_H};
+        constexpr Reg k6500[3] = {Reg::XA_OFFSET_H_6500, Reg::YA_OFFSET_H_6500,
+                                  Reg::ZA_OFFSET_H_6500};
+        return device_.family == Family::Mpu6500 ? k6500[i % 3U] : k6050[i % 3U];
     }
-    Status verify_offsets() {
-        std::uint8_t bytes[6];
-        if (const Status s = io_.read(Reg::XG_OFFS_USRH, bytes, 6); !s.ok()) {
-            return s;
+
+    /// The kept offsets into the part: the gyro's (one burst) and the accelerometer's (one
+    /// write per axis: the 6500 class has gaps between them).
+    Status write_offsets() {
+        if (have_offsets_) {
+            std::uint8_t bytes[6];
+            for (std::size_t i = 0; i < 3; ++i) {
+                put_be16(bytes + 2 * i, offsets_[i]);
+            }
+            if (const Status s = io_.write_burst(Reg::XG_OFFS_USRH, bytes, 6); !s.ok()) {
+                return s;
+            }
         }
-        for (std::size_t i = 0; i < 3; ++i) {
-            if (be16(bytes[2 * i], bytes[2 * i + 1]) != offsets_[i]) {
-                ++health_.bad_registers;
-                return fail(ErrorCode::ConfigMismatch,
-                            static_cast<std::uint8_t>(addr(Reg::XG_OFFS_USRH) + 2 * i),
-                            bytes[2 * i]);
+        if (have_accel_trim_) {
+            for (unsigned i = 0; i < 3; ++i) {
+                std::uint8_t bytes[2];
+                put_be16(bytes, accel_trim_[i]);
+                if (const Status s = io_.write_burst(accel_offset_reg(i), bytes, 2); !s.ok()) {
+                    return s;
+                }
             }
         }
         return {};
+    }
+    Status verify_offsets() {
+        if (have_offsets_) {
+            std::uint8_t bytes[6];
+            if (const Status s = io_.read(Reg::XG_OFFS_USRH, bytes, 6); !s.ok()) {
+                return s;
+            }
+            for (std::size_t i = 0; i < 3; ++i) {
+                if (be16(bytes[2 * i], bytes[2 * i + 1]) != offsets_[i]) {
+                    return mismatch(static_cast<std::uint8_t>(addr(Reg::XG_OFFS_USRH) + 2 * i),
+                                    bytes[2 * i]);
+                }
+            }
+        }
+        if (have_accel_trim_) {
+            for (unsigned i = 0; i < 3; ++i) {
+                std::uint8_t bytes[2];
+                if (const Status s = io_.read(accel_offset_reg(i), bytes, 2); !s.ok()) {
+                    return s;
+                }
+                if (be16(bytes[0], bytes[1]) != accel_trim_[i]) {
+                    return mismatch(addr(accel_offset_reg(i)), bytes[0]);
+                }
+            }
+        }
+        return {};
+    }
+    Status mismatch(std::uint8_t reg, std::uint8_t value) {
+        ++health_.bad_registers;
+        return fail(ErrorCode::ConfigMismatch, reg, value);
+    }
+    static void put_be16(std::uint8_t* b, std::int16_t v) {
+        const auto u = static_cast<std::uint16_t>(v);
+        b[0] = static_cast<std::uint8_t>(u >> 8);
+        b[1] = static_cast<std::uint8_t>(u & 0xFFu);
     }
 
     BringUpStep pending(BringUpState next, std::uint32_t wait_us) {
@@ -357,6 +435,8 @@ template <class Bus, class Clock> class Mpu6050 {
     std::uint16_t reads_since_check_ = 0;
     std::int16_t offsets_[3] = {0, 0, 0};
     bool have_offsets_ = false;
+    std::int16_t accel_trim_[3] = {0, 0, 0};
+    bool have_accel_trim_ = false;
 };
 
 } // namespace mpu6050

@@ -58,6 +58,11 @@ enum class Reg : std::uint8_t {
     FIFO_COUNTL = 0x73,
     FIFO_R_W = 0x74,
     WHO_AM_I = 0x75,
+    // The 6500 class (MPU-6500 register map rev 2.1 §4.30-4.32; also MPU-9250, ICM-20689): the
+    // accelerometer offsets here instead of 0x06-0x0B, same format (+-16 g LSB, bit 0 kept).
+    XA_OFFSET_H_6500 = 0x77,
+    YA_OFFSET_H_6500 = 0x7A,
+    ZA_OFFSET_H_6500 = 0x7D,
 };
 
 /// The register address as the byte sent on the bus.

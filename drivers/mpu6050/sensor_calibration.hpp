@@ -17,6 +17,7 @@
 //   loop): every existing output stays bit-identical and no code is added to an image.
 // - CalibrationModel<T> (T = float or fusion::fixed::Q24): the parameters in T, ready to apply;
 //   an identity model returns the raw conversion unchanged too.
+#include <cstdint>
 #include <type_traits>
 
 #include "drivers/mpu6050/sample.hpp"
@@ -33,6 +34,31 @@ struct SensorCalibration {
     float gyro_offset_rad_s[3] = {0.0f, 0.0f, 0.0f};
     /// Row-major correction matrix, applied after subtracting the offset.
     float gyro_gain[3][3] = {{1.0f, 0.0f, 0.0f}, {0.0f, 1.0f, 0.0f}, {0.0f, 0.0f, 1.0f}};
+};
+
+/// The same model in Q7.24 integers (g, rad/s; 1.0 = 2^24): what a board measures, stores in
+/// its calibration record (firmware/app/calibration_record.hpp) and applies, in every build.
+struct CalibrationQ24 {
+    static constexpr std::int32_t kOne = std::int32_t{1} << 24;
+    std::int32_t accel_offset[3] = {0, 0, 0};
+    std::int32_t accel_gain[3][3] = {{kOne, 0, 0}, {0, kOne, 0}, {0, 0, kOne}};
+    std::int32_t gyro_offset[3] = {0, 0, 0};
+    std::int32_t gyro_gain[3][3] = {{kOne, 0, 0}, {0, kOne, 0}, {0, 0, kOne}};
+
+    [[nodiscard]] constexpr bool is_identity() const {
+        for (unsigned i = 0; i < 3; ++i) {
+            if (accel_offset[i] != 0 || gyro_offset[i] != 0) {
+                return false;
+            }
+            for (unsigned j = 0; j < 3; ++j) {
+                const std::int32_t one = i == j ? kOne : 0;
+                if (accel_gain[i][j] != one || gyro_gain[i][j] != one) {
+                    return false;
+                }
+            }
+        }
+        return true;
+    }
 };
 
 /// The identity: a sample's physical units exactly as sample.hpp converts them.
@@ -86,6 +112,22 @@ template <class T> struct CalibrationModel {
         return m;
     }
 
+    /// The record's integers in T (for float one multiply by 2^-24 each: no rounding on the
+    /// way, as 2^24 * float is exact).
+    [[nodiscard]] static constexpr CalibrationModel from_q24(const CalibrationQ24& c) {
+        CalibrationModel m;
+        m.identity = c.is_identity();
+        for (unsigned i = 0; i < 3; ++i) {
+            m.accel_correction.offset[i] = of_q24(c.accel_offset[i]);
+            m.gyro_correction.offset[i] = of_q24(c.gyro_offset[i]);
+            for (unsigned j = 0; j < 3; ++j) {
+                m.accel_correction.gain[i][j] = of_q24(c.accel_gain[i][j]);
+                m.gyro_correction.gain[i][j] = of_q24(c.gyro_gain[i][j]);
+            }
+        }
+        return m;
+    }
+
     /// Corrected specific force, g.
     [[nodiscard]] constexpr fusion::Vec3<T> accel(const Sample& s) const {
         const fusion::Vec3<T> a = s.accel<T>();
@@ -113,6 +155,13 @@ template <class T> struct CalibrationModel {
     }
 
   private:
+    static constexpr T of_q24(std::int32_t raw) {
+        if constexpr (std::is_same_v<T, float>) {
+            return static_cast<float>(raw) * (1.0f / 16777216.0f);
+        } else {
+            return T::from_raw(raw);
+        }
+    }
     static constexpr bool is_zero(float v) { return !(v < 0.0f) && !(v > 0.0f); }
     static constexpr T of(float v) {
         if constexpr (std::is_same_v<T, float>) {

@@ -27,7 +27,6 @@ struct AppSettings {
     bool sensor_values = false;         ///< the sensor values with each sample (`raw on`)
     std::uint8_t bring_up_attempts = 4; ///< driver.init() calls, back-off 100 ms doubling to 5 s
     bool announce = true;               ///< status lines (sensor found, errors) on the UART
-    bool calibrate_at_start = false;    ///< gyro calibration right after bring-up (float builds)
 };
 
 struct AppCounters {

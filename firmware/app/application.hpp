@@ -18,12 +18,14 @@
 
 namespace app {
 
-/// `Calibration`: see SampleLoop (the default adds no code and changes no output).
+/// `Calibration`: see SampleLoop (the default adds no code and changes no output). `Flash`: the
+/// flash region holding the calibration record (hal/flash.hpp), or NoFlash.
 template <class Bus, class Clock, class Uart, class Filters,
-          class Calibration = mpu6050::NoCalibration>
+          class Calibration = mpu6050::NoCalibration, class Flash = NoFlash>
 class Application {
     using Loop = SampleLoop<Bus, Clock, Filters, Calibration>;
     using Output = OutputStage<Uart>;
+    using Commands = CommandHandler<Loop, Output, Flash>;
 
   public:
     /// `coefficients`: Filters::coefficients(settings.filters); a board computes them in a
@@ -31,9 +33,14 @@ class Application {
     Application(Bus& bus, Clock& clock, Uart& uart, const AppSettings& settings,
                 const typename Filters::Coefficients& coefficients)
         : loop_{bus, clock, settings, coefficients}, output_{uart, settings, loop_.period_us()},
-          commands_{loop_, output_}, calibrate_at_start_{settings.calibrate_at_start} {}
+          commands_{loop_, output_} {}
 
-    /// Brings the sensor up (SampleLoop::bring_up) and says how it went on the UART.
+    /// The flash region of the calibration record: loaded at the first bring-up, written by
+    /// `cal save`.
+    void attach_storage(Flash& flash) { commands_.calibration().attach(flash); }
+
+    /// Brings the sensor up (SampleLoop::bring_up) and says how it went on the UART; at the
+    /// first success the stored calibration is loaded (when a region is attached).
     mpu6050::Status bring_up() {
         const mpu6050::Status status = loop_.bring_up([this](const mpu6050::Status& s) {
             if (s.ok()) {
@@ -42,8 +49,8 @@ class Application {
                 output_.message("sensor bring-up failed: ", mpu6050::to_string(s.error().code));
             }
         });
-        if (status.ok() && calibrate_at_start_) {
-            commands_.calibrate(0); // refuses, with the reason, when the sensor moves
+        if (status.ok()) {
+            commands_.calibration().load();
         }
         return status;
     }
@@ -52,6 +59,9 @@ class Application {
     /// gives no sample and no output; the next output carries kSensorError.
     mpu6050::Status step() {
         const mpu6050::Status s = loop_.step();
+        if (s.ok()) {
+            commands_.calibration().on_sample(loop_.last_sample());
+        }
         if (s.ok() && output_.due()) {
             output_.send(loop_.output(sequence_++), [this] { return loop_.sensor_values(); });
         }
@@ -72,6 +82,9 @@ class Application {
     }
     [[nodiscard]] const mpu6050::Health& health() const { return loop_.sensor().health(); }
     [[nodiscard]] Filters& filters() { return loop_.filters(); }
+    /// The last sample read (board axes, raw register values).
+    [[nodiscard]] const mpu6050::Sample& last_sample() const { return loop_.last_sample(); }
+    [[nodiscard]] typename Commands::Calibration& calibration() { return commands_.calibration(); }
     [[nodiscard]] std::uint32_t divider() const { return output_.divider(); }
     [[nodiscard]] std::uint32_t period_us() const { return loop_.period_us(); }
 
@@ -84,8 +97,7 @@ class Application {
 
     Loop loop_;
     Output output_;
-    CommandHandler<Loop, Output> commands_;
-    bool calibrate_at_start_;
+    Commands commands_;
     std::uint32_t sequence_ = 0;
 };
 

@@ -4,18 +4,22 @@
 // command_parser.hpp; this file is what each command does.
 #include <cstdint>
 
-#include "drivers/mpu6050/calibration.hpp"
+#include "firmware/app/calibration_control.hpp"
 #include "firmware/app/command_parser.hpp"
 #include "firmware/app/output_stage.hpp"
 #include "firmware/protocol/format.hpp"
 
 namespace app {
 
-template <class Loop, class Output> class CommandHandler {
+/// `Flash`: the image's flash region for the calibration record, or NoFlash.
+template <class Loop, class Output, class Flash = NoFlash> class CommandHandler {
     using Filters = std::remove_reference_t<decltype(std::declval<Loop&>().filters())>;
 
   public:
-    CommandHandler(Loop& loop, Output& output) : loop_{loop}, output_{output} {}
+    using Calibration = CalibrationControl<Loop, Output, Flash>;
+
+    CommandHandler(Loop& loop, Output& output)
+        : loop_{loop}, output_{output}, calibration_{loop, output} {}
 
     /// Feeds received bytes to the parser and executes finished lines (at most 64 bytes a call).
     template <class Source> void poll(Source& rx) {
@@ -46,7 +50,13 @@ template <class Loop, class Output> class CommandHandler {
             loop_.restart();
             output_.message("ok: filter reset", "");
             break;
-        case CommandKind::Calibrate: calibrate(c.count); break;
+        case CommandKind::Calibrate: count(calibration_.gyro(c.count)); break;
+        case CommandKind::CalSix: count(calibration_.six()); break;
+        case CommandKind::CalStop: count(calibration_.stop()); break;
+        case CommandKind::CalShow: count(calibration_.show()); break;
+        case CommandKind::CalSave: count(calibration_.save()); break;
+        case CommandKind::CalErase: count(calibration_.erase()); break;
+        case CommandKind::CalChip: count(calibration_.chip()); break;
         case CommandKind::SetMode:
             output_.set_mode(c.mode);
             output_.message("ok: mode ",
@@ -89,36 +99,17 @@ template <class Loop, class Output> class CommandHandler {
         }
     }
 
-    /// Gyro bias calibration at rest into the sensor's offset registers (float builds: the
-    /// driver's calibration averages in float). Refuses with the reason when moving.
-    void calibrate(std::uint32_t samples) {
-        if constexpr (Filters::kFloat) {
-            mpu6050::CalibrationOptions options;
-            if (samples != 0U) { // the parser bounds it to kMaxCalibrationSamples
-                options.samples = static_cast<std::uint16_t>(
-                    samples > kMaxCalibrationSamples ? kMaxCalibrationSamples : samples);
-            }
-            output_.message("calibrating: keep the sensor still", "");
-            const auto r = loop_.sensor().calibrate_gyro_bias(options);
-            if (r.ok()) {
-                loop_.filters().reset();
-                loop_.restart();
-                output_.message("ok: gyro offsets written", "");
-            } else {
-                ++errors_;
-                output_.message("error: calibration refused: ", mpu6050::to_string(r.error().code));
-            }
-        } else {
-            (void)samples;
-            ++errors_;
-            output_.message("error: ", "calibration needs float maths (not in fixed-point builds)");
-        }
-    }
-
+    [[nodiscard]] Calibration& calibration() { return calibration_; }
     [[nodiscard]] std::uint32_t commands() const { return commands_; }
     [[nodiscard]] std::uint32_t errors() const { return errors_; }
 
   private:
+    void count(bool ok) {
+        if (!ok) {
+            ++errors_;
+        }
+    }
+
     bool set_beta(const Decimal& beta) {
         if constexpr (Filters::kFloat) {
             return loop_.set_beta(beta.to_float());
@@ -139,6 +130,7 @@ template <class Loop, class Output> class CommandHandler {
 
     Loop& loop_;
     Output& output_;
+    Calibration calibration_;
     CommandParser parser_{};
     std::uint32_t commands_ = 0;
     std::uint32_t errors_ = 0;

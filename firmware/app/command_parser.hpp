@@ -93,6 +93,13 @@ inline constexpr CommandWord kCommandWords[] = {
     {"euler", CommandKind::SetEuler},   {"raw", CommandKind::SetValues},
 };
 
+/// The words after `cal` that are not a sample count.
+inline constexpr CommandWord kCalibrateWords[] = {
+    {"six", CommandKind::CalSix},     {"stop", CommandKind::CalStop},
+    {"show", CommandKind::CalShow},   {"save", CommandKind::CalSave},
+    {"erase", CommandKind::CalErase}, {"chip", CommandKind::CalChip},
+};
+
 /// Commands that take no argument.
 constexpr bool is_plain(CommandKind k) {
     return k == CommandKind::Help || k == CommandKind::Status || k == CommandKind::Reset;
@@ -156,6 +163,14 @@ constexpr bool parse_into(const char* line, std::size_t n, Command& c, CommandEr
             return true; // count 0: the default length
         }
         return fail(error, CommandError::MissingArgument);
+    }
+    if (c.kind == CommandKind::Calibrate) {
+        for (const CommandWord& w : kCalibrateWords) {
+            if (token_is(arg, w.name)) {
+                c.kind = w.kind;
+                return true;
+            }
+        }
     }
     switch (c.kind) {
     case CommandKind::Calibrate:

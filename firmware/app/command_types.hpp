@@ -13,7 +13,13 @@ enum class CommandKind : std::uint8_t {
     Help,       ///< `help`: list the commands
     Status,     ///< `status`: report the filter, the counters and the divider
     Reset,      ///< `reset`: restart the filter (the counters keep counting)
-    Calibrate,  ///< `cal [SAMPLES]`: start gyro calibration (count 0 = the default length)
+    Calibrate,  ///< `cal [SAMPLES]`: gyro bias at rest (count 0 = the default length)
+    CalSix,     ///< `cal six`: start the six-position accelerometer calibration
+    CalStop,    ///< `cal stop`: end the six-position session
+    CalShow,    ///< `cal show`: the calibration in use
+    CalSave,    ///< `cal save`: the calibration into the board's flash record
+    CalErase,   ///< `cal erase`: the flash record erased, no calibration in use
+    CalChip,    ///< `cal chip`: the gyro offset into the sensor's offset registers
     SetMode,    ///< `mode text|binary`
     SetRateHz,  ///< `rate HZ`: output rate in Hz (decimal); the app derives the divider
     SetDivider, ///< `div N`: send every N-th sample (1..65535)
@@ -88,9 +94,10 @@ constexpr const char* to_string(FilterChoice f) {
 /// The `help` reply, one line per entry: the command words and their arguments (docs/protocol.md
 /// describes each). Terse: every byte here is flash on every image.
 inline constexpr const char* kCommandHelp[] = {
-    "commands: help status reset cal [N] calibrate [N] mode text|binary rate HZ",
-    "div N divider N beta B filter classic|robust|classic-fixed|robust-fixed",
-    "euler off|ZYX|zyx|... (upper intrinsic, lower extrinsic) raw on|off",
+    "commands: help status reset mode text|binary rate HZ div N divider N beta B",
+    "cal [N] calibrate [N] cal six cal stop cal show cal save cal erase cal chip",
+    "filter classic|robust|classic-fixed|robust-fixed raw on|off",
+    "euler off|ZYX|zyx|... (upper intrinsic, lower extrinsic)",
 };
 
 } // namespace app

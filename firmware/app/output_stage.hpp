@@ -16,6 +16,11 @@
 
 namespace app {
 
+/// A signed number for a Reply (a plain int would be ambiguous with the unsigned one).
+struct Signed {
+    std::int32_t value;
+};
+
 /// A reply put together from text and numbers, sent as one message (text beyond the buffer is
 /// dropped; the encoders bound it again).
 struct Reply {
@@ -34,6 +39,14 @@ struct Reply {
             text[n++] = digits[i];
         }
         return *this;
+    }
+    Reply& operator<<(Signed v) {
+        if (v.value < 0) {
+            *this << "-";
+        }
+        const std::uint32_t magnitude = v.value < 0 ? 0U - static_cast<std::uint32_t>(v.value)
+                                                    : static_cast<std::uint32_t>(v.value);
+        return *this << magnitude;
     }
 };
 

@@ -19,6 +19,7 @@ template <class Bus, class Clock, class Filters, class Calibration = mpu6050::No
 class SampleLoop {
   public:
     using Sensor = mpu6050::Mpu6050<Bus, Clock>;
+    using CalibrationType = Calibration;
 
     SampleLoop(Bus& bus, Clock& clock, const AppSettings& settings,
                const typename Filters::Coefficients& coefficients)
@@ -128,6 +129,8 @@ class SampleLoop {
     /// The calibration applied to every later sample.
     void set_calibration(const Calibration& calibration) { calibration_ = calibration; }
 
+    /// The last sample read (board axes, raw).
+    [[nodiscard]] const mpu6050::Sample& last_sample() const { return last_; }
     [[nodiscard]] Sensor& sensor() { return sensor_; }
     [[nodiscard]] const Sensor& sensor() const { return sensor_; }
     [[nodiscard]] Filters& filters() { return filters_; }

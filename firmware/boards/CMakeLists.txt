@@ -87,7 +87,8 @@ set_tests_properties(tooling.size_budget_refuses_an_image_over_budget PROPERTIES
 if(board_qemu_machine)
     find_program(QEMU_SYSTEM_ARM qemu-system-arm REQUIRED)
     add_qemu_test(qemu.boot IMAGE imu-fw MACHINE ${board_qemu_machine} EXPECT_EXIT 0
-        EXPECT_REGEX "board: qemu-" "core: Cortex-M" "clock: [0-9]+ Hz" "boot: PASS")
+        EXPECT_REGEX "board: qemu-" "core: Cortex-M" "clock: [0-9]+ Hz"
+                      "calibration record \\(RAM flash model\\): ok" "boot: PASS")
 
     add_firmware_image(fault-probe LINKER_SCRIPT ${board_linker_script} ${soft_float_check}
         SOURCES ${images_dir}/fault_probe_main.cpp

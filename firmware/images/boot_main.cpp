@@ -4,10 +4,12 @@
 // It is imu-fw on the QEMU boards, which model no I2C: there replay-fw runs the application.
 #include <cstdint>
 
+#include "firmware/app/calibration_record.hpp"
 #include "firmware/app/console_text.hpp"
 #include "firmware/boards/board.hpp"
 #include "hal/cortex_m/mmio.hpp"
 #include "hal/cortex_m/scb.hpp"
+#include "hal/ram_flash.hpp"
 
 #ifndef FIRMWARE_VERSION
 #error "FIRMWARE_VERSION must be defined by the build"
@@ -78,6 +80,39 @@ bool systick_monotonic() {
     return last >= end;
 }
 
+/// The calibration record on this core, in the RAM flash model the QEMU boards keep it in (QEMU
+/// models no flash controller): saved and loaded back, a damaged copy refused by its CRC, an
+/// erased region read as no record, and a save cut before its commit mark read as incomplete.
+hal::RamFlash<1024> g_flash;
+
+bool calibration_record() {
+    app::CalibrationRecord r;
+    r.who_am_i = 0x68;
+    r.gyro_range = mpu6050::GyroRange::Dps500;
+    r.accel_range = mpu6050::AccelRange::G4;
+    r.values.accel_offset[0] = -123456;
+    r.values.gyro_gain[2][1] = 4321;
+    if (!app::save_record(g_flash, r).ok()) {
+        return false;
+    }
+    const auto back = app::load_record(g_flash);
+    const bool round_trip = back.ok() && back.value().values.accel_offset[0] == -123456 &&
+                            back.value().values.gyro_gain[2][1] == 4321 &&
+                            back.value().gyro_range == mpu6050::GyroRange::Dps500;
+    std::uint8_t bytes[app::kRecordBytes];
+    app::encode_record(r, bytes);
+    bytes[50] ^= 0x01U;
+    const auto damaged = app::decode_record(bytes);
+    (void)g_flash.erase();
+    const auto erased = app::load_record(g_flash);
+    app::encode_record(r, bytes);
+    (void)g_flash.program(4, bytes + 4, app::kRecordBytes - 4); // no commit mark
+    const auto interrupted = app::load_record(g_flash);
+    return round_trip && !damaged.ok() && damaged.error() == app::RecordError::Crc &&
+           !erased.ok() && erased.error() == app::RecordError::Empty && !interrupted.ok() &&
+           interrupted.error() == app::RecordError::Incomplete;
+}
+
 } // namespace
 
 int app_main() {
@@ -111,6 +146,7 @@ int app_main() {
     check("fpu", fpu_works());
     check("systick time base", systick_ticks());
     check("systick monotonic across wraps", systick_monotonic());
+    check("calibration record (RAM flash model)", calibration_record());
     app::put(out, g_failures == 0 ? "boot: PASS\r\n" : "boot: FAIL\r\n");
     out.flush();
     return g_failures;

@@ -3,6 +3,7 @@
 // synthetic streams (seeded noise) and on the real MPU-6050 recordings.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <random>
 #include <string>
@@ -41,6 +42,10 @@ std::vector<mpu6050::sim::ModelSample> still(std::uint32_t seed, std::size_t n,
     return s;
 }
 
+double dps(fusion::fixed::Q24 rad_s) {
+    return rad_s.to_double() * 180.0 / 3.14159265358979323846;
+}
+
 double mean_gyro(Rig& rig, int axis, int n) {
     double sum = 0.0;
     for (int i = 0; i < n; ++i) {
@@ -60,8 +65,8 @@ TEST(Mpu6050Calibration, RemovesTheBiasAtRest) {
     rig.model.serve(still(seed, 2000));
     const auto c = rig.driver.calibrate_gyro_bias();
     ASSERT_TRUE(c.ok()) << mpu6050::to_string(c.error().code);
-    EXPECT_NEAR(c.value().bias_dps[0], 60.0 / 65.5, 0.01);
-    EXPECT_NEAR(c.value().bias_dps[1], -33.0 / 65.5, 0.01);
+    EXPECT_NEAR(dps(c.value().bias_rad_s[0]), 60.0 / 65.5, 0.01);
+    EXPECT_NEAR(dps(c.value().bias_rad_s[1]), -33.0 / 65.5, 0.01);
     // Offset units: 32.8 LSB per deg/s, negated to cancel.
     EXPECT_EQ(c.value().offsets[0], static_cast<std::int16_t>(std::lround(-60.0 / 65.5 * 32.8)));
     EXPECT_EQ(rig.model.reg(mpu6050::addr(mpu6050::Reg::XG_OFFS_USRH)),
@@ -155,7 +160,7 @@ TEST(Mpu6050Calibration, AcceptsTheRealUnmovedRecording) {
     const auto c = real.rig->driver.calibrate_gyro_bias(o);
     ASSERT_TRUE(c.ok()) << mpu6050::to_string(c.error().code) << " reason " << int(c.error().value);
     // The recording's first rows: gx about 600 LSB at 131 LSB/(deg/s), i.e. about 4.6 deg/s.
-    EXPECT_NEAR(c.value().bias_dps[0], 4.6, 0.3);
+    EXPECT_NEAR(dps(c.value().bias_rad_s[0]), 4.6, 0.3);
 }
 
 TEST(Mpu6050Calibration, RefusesTheRealRotationRecording) {
@@ -167,6 +172,74 @@ TEST(Mpu6050Calibration, RefusesTheRealRotationRecording) {
     const auto c = real.rig->driver.calibrate_gyro_bias(o);
     ASSERT_FALSE(c.ok());
     EXPECT_EQ(c.error().code, ErrorCode::Moving);
+}
+
+TEST(StillWindow, IntegerSquareRootIsTheFloorOfTheRoot) {
+    for (std::uint64_t v = 0; v < 200000; ++v) {
+        const auto r = mpu6050::isqrt32(static_cast<std::uint32_t>(v));
+        ASSERT_LE(std::uint64_t{r} * r, v) << v;
+        ASSERT_GT((std::uint64_t{r} + 1) * (r + 1), v) << v;
+    }
+    for (const std::uint32_t v : {3u * 32768u * 32768u, 0xFFFFFFFFu, 1073741824u, 1073741823u}) {
+        EXPECT_EQ(mpu6050::isqrt32(v),
+                  static_cast<std::uint32_t>(std::floor(std::sqrt(double(v)))));
+    }
+}
+
+TEST(StillWindow, MeansAndOffsetUnitsMatchTheFloatingPointFormulas) {
+    std::mt19937 rng{7};
+    std::uniform_int_distribution<int> noise{-40, 40};
+    mpu6050::StillWindow w;
+    double sum_g[3] = {};
+    double sum_a[3] = {};
+    const int base_g[3] = {600, -7, 147};
+    const int base_a[3] = {120, -80, 8192 - 300};
+    const int n = 4999;
+    for (int k = 0; k < n; ++k) {
+        mpu6050::RawSample r{};
+        for (int i = 0; i < 3; ++i) {
+            r.gyro[i] = static_cast<std::int16_t>(base_g[i] + noise(rng));
+            r.accel[i] = static_cast<std::int16_t>(base_a[i] + noise(rng));
+            sum_g[i] += r.gyro[i];
+            sum_a[i] += r.accel[i];
+        }
+        w.add(r);
+    }
+    for (unsigned i = 0; i < 3; ++i) {
+        const double g = sum_g[i] / n / 65.5; // +-500 dps: 65.5 LSB per deg/s (PS 6.1)
+        EXPECT_NEAR(dps(w.gyro_mean(i, mpu6050::GyroRange::Dps500)), g, 1e-5) << i;
+        EXPECT_NEAR(w.accel_mean(i, mpu6050::AccelRange::G4).to_double(), sum_a[i] / n / 8192.0,
+                    1e-6)
+            << i;
+        // Offset registers: 32.8 LSB per deg/s at +-1000 dps, negated (RM 4.1).
+        EXPECT_EQ(w.offset_units(i, mpu6050::GyroRange::Dps500), std::lround(-g * 32.8)) << i;
+    }
+    const auto v = w.check({}, mpu6050::GyroRange::Dps500, mpu6050::AccelRange::G4);
+    EXPECT_TRUE(v.still) << "80 LSB spread = 1.2 deg/s < 2; |a| = 0.97 g";
+}
+
+TEST(StillWindow, ThresholdsAreTheDocumentedOnes) {
+    // A gyro spread of exactly 2 deg/s at +-250 dps (262 LSB) passes, 263 LSB does not.
+    const auto spread = [](std::int16_t hi) {
+        mpu6050::StillWindow w;
+        w.add({{0, 0, 16384}, 0, {0, 0, 0}});
+        w.add({{0, 0, 16384}, 0, {hi, 0, 0}});
+        return w.check({}, mpu6050::GyroRange::Dps250, mpu6050::AccelRange::G2);
+    };
+    EXPECT_TRUE(spread(262).still);
+    EXPECT_FALSE(spread(263).still);
+    EXPECT_EQ(spread(263).reason, MotionReason::GyroSpread);
+    // 1 g +- 100 mg: 1.1 g passes at +-2 g, 1.11 g does not (NotOneG).
+    const auto gravity = [](std::int16_t z) {
+        mpu6050::StillWindow w;
+        w.add({{0, 0, z}, 0, {0, 0, 0}});
+        return w.check({}, mpu6050::GyroRange::Dps250, mpu6050::AccelRange::G2);
+    };
+    EXPECT_TRUE(gravity(18022).still);
+    EXPECT_EQ(gravity(18187).reason, MotionReason::NotOneG);
+    EXPECT_FALSE(
+        mpu6050::StillWindow{}.check({}, mpu6050::GyroRange::Dps250, mpu6050::AccelRange::G2).still)
+        << "an empty window is not still";
 }
 
 } // namespace

@@ -20,29 +20,15 @@
 #include "host_sim/lib/decode_session.hpp"
 #include "host_sim/lib/frame_decoder.hpp"
 
+#include "string_io.hpp"
+
 namespace {
 using hal::host::FaultBus;
 using hal::host::SimClock;
 using mpu6050::sim::Model;
 
-struct StringSink {
-    std::string bytes;
-    void write(const std::uint8_t* data, std::size_t n) {
-        bytes.append(reinterpret_cast<const char*>(data), n);
-    }
-};
-
-struct StringSource {
-    std::string bytes;
-    std::size_t at = 0;
-    bool read(std::uint8_t& b) {
-        if (at >= bytes.size()) {
-            return false;
-        }
-        b = static_cast<std::uint8_t>(bytes[at++]);
-        return true;
-    }
-};
+using firmware_test::StringSink;
+using firmware_test::StringSource;
 
 using Bus = FaultBus<Model>;
 using Filters = app::FilterBank<float>;
@@ -434,12 +420,12 @@ TEST(Application, MissedSamplesAreTheRoundedPeriodsMinusOneForAnyGap) {
     EXPECT_EQ(app::saturating_add(5U, 7U), 12U);
 }
 
-TEST(Application, CalibratesAtStartWhenAskedAndTheSensorIsStill) {
-    app::AppSettings settings;
-    settings.calibrate_at_start = true;
-    Rig rig{settings};
+TEST(Application, CalWritesTheOffsetRegistersWithoutACalibrationModel) {
+    Rig rig{app::AppSettings{}};
     ASSERT_TRUE(rig.application.bring_up().ok());
-    EXPECT_NE(rig.uart.bytes.find("gyro offsets written"), std::string::npos);
+    StringSource rx{"cal\n"};
+    rig.application.poll_commands(rx);
+    EXPECT_NE(rig.uart.bytes.find("gyro offsets written"), std::string::npos) << rig.uart.bytes;
 }
 
 } // namespace

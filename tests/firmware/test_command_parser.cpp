@@ -7,6 +7,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cstring>
+#include <utility>
+
 #include "firmware/app/command_parser.hpp"
 
 namespace {
@@ -276,6 +279,28 @@ TEST(CommandHelp, NamesEveryCommandWord) {
             EXPECT_NE(help.find(std::string{" "} + w.name + " "), std::string::npos) << w.name;
         }
     }
+    for (const auto& w : app::detail::kCalibrateWords) {
+        EXPECT_NE(help.find(std::string{" cal "} + w.name + " "), std::string::npos) << w.name;
+    }
+}
+
+TEST(CommandParser, CalTakesACountOrOneOfItsWords) {
+    const std::pair<const char*, CommandKind> cases[] = {
+        {"cal", CommandKind::Calibrate},          {"cal 300", CommandKind::Calibrate},
+        {"CAL SIX", CommandKind::CalSix},         {"cal stop", CommandKind::CalStop},
+        {"calibrate show", CommandKind::CalShow}, {"cal save", CommandKind::CalSave},
+        {"cal erase", CommandKind::CalErase},     {"cal chip", CommandKind::CalChip},
+    };
+    for (const auto& [line, kind] : cases) {
+        const auto r = app::parse_command_line(line, std::strlen(line));
+        ASSERT_TRUE(r.ok()) << line;
+        EXPECT_EQ(r.value().kind, kind) << line;
+    }
+    EXPECT_EQ(app::parse_command_line("cal 300", 7).value().count, 300U);
+    const auto bad = app::parse_command_line("cal sixx", 8);
+    ASSERT_FALSE(bad.ok());
+    EXPECT_EQ(bad.error(), CommandError::InvalidNumber);
+    EXPECT_EQ(app::parse_command_line("cal save now", 12).error(), CommandError::TooManyArguments);
 }
 
 } // namespace

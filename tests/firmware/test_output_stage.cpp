@@ -9,14 +9,11 @@
 #include "firmware/app/output_stage.hpp"
 #include "host_sim/lib/decode_session.hpp"
 
+#include "string_io.hpp"
+
 namespace {
 
-struct StringSink {
-    std::string bytes;
-    void write(const std::uint8_t* data, std::size_t n) {
-        bytes.append(reinterpret_cast<const char*>(data), n);
-    }
-};
+using firmware_test::StringSink;
 
 using Stage = app::OutputStage<StringSink>;
 

@@ -20,8 +20,18 @@ constexpr std::uint8_t R(Reg r) {
     return mpu6050::addr(r);
 }
 
+/// The accelerometer offset register of axis i on the modelled part (its WHO_AM_I's family).
+std::uint8_t accel_offset_address(std::uint8_t who_am_i, unsigned i) {
+    return who_am_i == 0x68 ? static_cast<std::uint8_t>(R(Reg::XA_OFFS_H) + 2 * i)
+                            : static_cast<std::uint8_t>(R(Reg::XA_OFFSET_H_6500) + 3 * i);
+}
+
+/// Factory accelerometer trim of axis i (both families): 0x10+i, 0x01 (bit 0 set).
+constexpr std::int16_t kFactoryAccelTrim[3] = {0x1001, 0x1101, 0x1201};
+
 bool is_factory_register(std::uint8_t a) {
     return (a >= R(Reg::XA_OFFS_H) && a <= R(Reg::ZA_OFFS_L)) ||
+           (a >= R(Reg::XA_OFFSET_H_6500) && a <= R(Reg::ZA_OFFSET_H_6500) + 1) ||
            (a >= R(Reg::SELF_TEST_X) && a <= R(Reg::SELF_TEST_A));
 }
 
@@ -53,9 +63,11 @@ constexpr std::size_t kMaxCatchUpTicks = 100'000;
 } // namespace
 
 Model::Model(SimClock& clock, ModelOptions options) : clock_{clock}, options_{options} {
-    for (std::uint8_t i = 0; i < 3; ++i) {
-        regs_[R(Reg::XA_OFFS_H) + 2 * i] = static_cast<std::uint8_t>(0x10 + i); // factory values
-        regs_[R(Reg::XA_OFFS_L) + 2 * i] = 0x01;                                // bit 0 set
+    for (unsigned i = 0; i < 3; ++i) {
+        const std::uint8_t a = accel_offset_address(options_.who_am_i, i);
+        const auto trim = static_cast<std::uint16_t>(kFactoryAccelTrim[i]);
+        regs_[a] = static_cast<std::uint8_t>(trim >> 8); // factory values
+        regs_[a + 1] = static_cast<std::uint8_t>(trim & 0xFFu);
     }
     for (std::uint8_t i = 0; i < 4; ++i) {
         regs_[R(Reg::SELF_TEST_X) + i] = options_.self_test_codes[i];
@@ -184,6 +196,13 @@ ModelSample Model::output_for(std::size_t index) const {
             a += accel_factory_trim_lsb(code) * options_.self_test_response *
                  static_cast<double>(mpu6050::accel_lsb_per_g(accel_range)) / 4096.0;
         }
+        // A change of the accelerometer offset register from its factory trim moves the
+        // output by that many +-16 g LSB (2048 per g; bit 0 is not part of the value).
+        const std::uint8_t oa = accel_offset_address(options_.who_am_i, i);
+        const auto trim =
+            static_cast<std::int16_t>(static_cast<std::uint16_t>(regs_[oa] << 8 | regs_[oa + 1]));
+        a += ((trim & ~1) - (kFactoryAccelTrim[i] & ~1)) *
+             static_cast<double>(mpu6050::accel_lsb_per_g(accel_range)) / 2048.0;
         a_out[i] = saturate_lsb(a);
         const auto hi = regs_[R(Reg::XG_OFFS_USRH) + 2 * i];
         const auto lo = regs_[R(Reg::XG_OFFS_USRL) + 2 * i];
