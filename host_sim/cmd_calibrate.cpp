@@ -39,7 +39,7 @@ void print_poses(const cal::Capture& capture, const std::vector<cal::Pose>& pose
 }
 
 void print_solution(const cal::Solution& s, cal::Method method) {
-    std::printf("method %s\n", method == cal::Method::SixPosition ? "six-position" : "fit");
+    std::printf("method %s\n", cal::method_name(method));
     std::printf("accel offset g      %+.5f %+.5f %+.5f\n", s.offset_g[0], s.offset_g[1],
                 s.offset_g[2]);
     const cal::Vec scale = s.scale();
@@ -51,10 +51,13 @@ void print_solution(const cal::Solution& s, cal::Method method) {
 
 int run(const std::vector<std::string>& args) {
     imu_sim::cli::Parser parser(
-        "calibrate", "calibrate CAPTURE [--method six|fit] [-o CAL.json]",
+        "calibrate", "calibrate CAPTURE [--method six|fit|board] [-o CAL.json] [--commands FILE]",
         {{"method", '\0', "M",
-          "six (default): each face up and down; fit: least squares over any still poses"},
-         {"output", 'o', "FILE", "write the calibration (JSON) for replay --calibration"}},
+          "six (default): each face up and down; fit: least squares over any still poses; "
+          "board: what the board's cal six and cal compute"},
+         {"output", 'o', "FILE", "write the calibration (JSON) for replay --calibration"},
+         {"commands", '\0', "FILE",
+          "write the board commands that set it (cal ao0 .. cal gg22, Q7.24), one per line"}},
         "Finds the still poses (held at least 1 s) in a sample CSV or register trace and\n"
         "computes the accelerometer offset, scale and cross-axis terms and the gyro bias\n"
         "(docs/calibration.md). Exit status 1 when poses are missing or no solution exists.");
@@ -67,14 +70,23 @@ int run(const std::vector<std::string>& args) {
         return parser.usage_error("expected one CAPTURE (sample CSV or trace)");
     }
     std::string error;
-    std::string method_name = "six";
-    if (!imu_sim::cli::get_choice(*parsed, "method", method_name, {"six", "fit"}, error)) {
+    std::string choice = "six";
+    if (!imu_sim::cli::get_choice(*parsed, "method", choice, {"six", "fit", "board"}, error)) {
         return parser.usage_error(error);
     }
-    const cal::Method method = method_name == "fit" ? cal::Method::Fit : cal::Method::SixPosition;
+    const cal::Method method = choice == "fit"     ? cal::Method::Fit
+                               : choice == "board" ? cal::Method::Board
+                                                   : cal::Method::SixPosition;
     const std::string& in = parsed->positionals()[0];
     const auto output = parsed->get("output");
-    if (output && !imu_sim::io::check_distinct({in}, {*output}, error)) {
+    const auto commands = parsed->get("commands");
+    std::vector<std::string> outputs;
+    for (const auto& o : {output, commands}) {
+        if (o) {
+            outputs.push_back(*o);
+        }
+    }
+    if (!imu_sim::io::check_distinct({in}, outputs, error)) {
         return parser.failure(error);
     }
     const auto loaded = imu_sim::load_replay_input(in);
@@ -96,8 +108,11 @@ int run(const std::vector<std::string>& args) {
         }
     }
     const std::vector<cal::Pose> poses = cal::detect_poses(*capture);
-    cal::Solution solution = cal::solve(poses, method);
-    cal::solve_gyro_gain(*capture, poses, solution);
+    cal::Solution solution = method == cal::Method::Board ? cal::solve_board(*capture, poses)
+                                                          : cal::solve(poses, method);
+    if (method != cal::Method::Board) {
+        cal::solve_gyro_gain(*capture, poses, solution);
+    }
     std::printf("%s: %zu samples at %g Hz, %zu still poses\n", in.c_str(), capture->readings.size(),
                 capture->sample_rate_hz, poses.size());
     if (poses.empty()) {
@@ -127,6 +142,10 @@ int run(const std::vector<std::string>& args) {
         std::printf("%s\n", solution.gyro_note.c_str());
     }
     if (output && !imu_sim::io::write_file(*output, cal::to_json(solution, method), error)) {
+        return parser.failure(error);
+    }
+    if (commands &&
+        !imu_sim::io::write_file(*commands, cal::board_commands(solution.to_board()), error)) {
         return parser.failure(error);
     }
     return 0;

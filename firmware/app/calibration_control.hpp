@@ -8,7 +8,9 @@
 //   cal six     start the six-position session; `cal stop` ends it
 //   cal show    the calibration in use and its source
 //   cal save    the record written to flash;  cal erase  the record erased (and none in use)
-//   cal chip    the gyro offset moved into the sensor's own offset registers
+//   cal chip    the offsets moved into the sensor's own offset registers
+//   cal KEY V   one value set (Q7.24; `imu-sim calibrate --board` prints the lines for a
+//               calibration computed on the host, cross-axis terms and gyro gain included)
 // `Flash` is a flash region (hal/flash.hpp) or NoFlash (no storage in the image).
 #include <cstdint>
 #include <type_traits>
@@ -26,7 +28,7 @@ namespace app {
 struct NoFlash {};
 
 /// Where the calibration in use came from.
-enum class CalibrationSource : std::uint8_t { None, Flash, Measured };
+enum class CalibrationSource : std::uint8_t { None, Flash, Measured, Set };
 
 template <class Loop, class Output, class Flash> class CalibrationControl {
     using Model = typename Loop::CalibrationType;
@@ -163,10 +165,29 @@ template <class Loop, class Output, class Flash> class CalibrationControl {
         }
     }
 
+    /// `cal KEY VALUE`: value `index` (record order) of the calibration in use.
+    bool set(std::uint32_t index, const Decimal& value) {
+        if constexpr (kModel) {
+            mpu6050::CalibrationQ24 c = state_.values;
+            detail::for_each_value(c, [&](std::size_t k, std::int32_t& v) {
+                if (k == index) {
+                    v = value.mantissa;
+                }
+            });
+            use(c, CalibrationSource::Set);
+            loop_.restart();
+            output_.message("ok: calibration value set", "");
+            return true;
+        }
+        (void)index;
+        (void)value;
+        return unavailable();
+    }
+
     /// `cal show`.
     bool show() {
         if constexpr (kModel) {
-            constexpr const char* kSources[3] = {"none", "flash", "measured"};
+            constexpr const char* kSources[4] = {"none", "flash", "measured", "set"};
             const auto& cfg = loop_.sensor().config();
             char hex[5];
             hex[protocol::format_hex(hex, loop_.sensor().device().who_am_i, 2)] = '\0';

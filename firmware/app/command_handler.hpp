@@ -57,6 +57,7 @@ template <class Loop, class Output, class Flash = NoFlash> class CommandHandler 
         case CommandKind::CalSave: count(calibration_.save()); break;
         case CommandKind::CalErase: count(calibration_.erase()); break;
         case CommandKind::CalChip: count(calibration_.chip()); break;
+        case CommandKind::CalSet: count(calibration_.set(c.count, c.number)); break;
         case CommandKind::SetMode:
             output_.set_mode(c.mode);
             output_.message("ok: mode ",

@@ -112,6 +112,35 @@ constexpr bool fail(CommandError& out, CommandError e) {
     return false;
 }
 
+/// `cal KEY VALUE`: KEY names one of the calibration record's 24 values, in its order
+/// (calibration_record.hpp): `ao0..ao2` accel offset, `ag00..ag22` accel gain (row, column),
+/// `go0..go2` gyro offset, `gg00..gg22` gyro gain; VALUE is an integer in Q7.24.
+constexpr bool parse_cal_set(const Token& key, const Token& value, Command& c,
+                             CommandError& error) {
+    const auto digit = [&key](std::size_t i) { return key.text[i] - '0'; };
+    const char part = to_lower(key.text[0]);
+    const char kind = key.n >= 2U ? to_lower(key.text[1]) : '\0';
+    const bool offset = key.n == 3U && kind == 'o' && digit(2) >= 0 && digit(2) <= 2;
+    const bool gain = key.n == 4U && kind == 'g' && digit(2) >= 0 && digit(2) <= 2 &&
+                      digit(3) >= 0 && digit(3) <= 2;
+    if ((part != 'a' && part != 'g') || (!offset && !gain)) {
+        return fail(error, CommandError::UnknownCalibrationValue);
+    }
+    const int base = part == 'a' ? 0 : 12;
+    c.count =
+        static_cast<std::uint32_t>(offset ? base + digit(2) : base + 3 + 3 * digit(2) + digit(3));
+    const DecimalParse d = parse_decimal(value.text, value.n);
+    if (!d.ok) {
+        return fail(error, number_error(d.error));
+    }
+    if (d.value.decimals != 0U) {
+        return fail(error, CommandError::InvalidNumber); // Q7.24 integers only
+    }
+    c.kind = CommandKind::CalSet;
+    c.number = d.value;
+    return true;
+}
+
 /// parse_command_line's work on plain values: fills `c` and returns true, or sets `error` and
 /// returns false. The caller builds the one Result (returned through memory) once, not once per
 /// outcome.
@@ -151,6 +180,9 @@ constexpr bool parse_into(const char* line, std::size_t n, Command& c, CommandEr
             return fail(error, CommandError::TooManyArguments);
         }
         return true;
+    }
+    if (known && c.kind == CommandKind::Calibrate && count == 3U) {
+        return parse_cal_set(tokens[1], tokens[2], c, error);
     }
     if (count > 2U) {
         return fail(error, CommandError::TooManyArguments);

@@ -19,7 +19,8 @@ enum class CommandKind : std::uint8_t {
     CalShow,    ///< `cal show`: the calibration in use
     CalSave,    ///< `cal save`: the calibration into the board's flash record
     CalErase,   ///< `cal erase`: the flash record erased, no calibration in use
-    CalChip,    ///< `cal chip`: the gyro offset into the sensor's offset registers
+    CalChip,    ///< `cal chip`: the offsets into the sensor's offset registers
+    CalSet,     ///< `cal KEY Q24`: one value of the calibration in use (imu-sim calibrate --board)
     SetMode,    ///< `mode text|binary`
     SetRateHz,  ///< `rate HZ`: output rate in Hz (decimal); the app derives the divider
     SetDivider, ///< `div N`: send every N-th sample (1..65535)
@@ -39,8 +40,9 @@ struct Command {
     CommandKind kind;
     protocol::OutputMode mode; ///< SetMode
     FilterChoice filter;       ///< SetFilter
-    Decimal number;            ///< SetRateHz (Hz), SetBeta
-    std::uint32_t count;       ///< SetDivider (divider), Calibrate (samples, 0 = default)
+    Decimal number;            ///< SetRateHz (Hz), SetBeta, CalSet (an integer: Q7.24)
+    std::uint32_t count;       ///< SetDivider (divider), Calibrate (samples, 0 = default),
+                               ///< CalSet (the value's index in the record, 0..23)
     bool euler_enabled;        ///< SetEuler
     /// SetEuler when enabled: any of the 12 sequences of fusion/euler.hpp, spelt as SciPy does:
     /// upper case intrinsic ("ZYX" = yaw, pitch, roll), lower case extrinsic ("xyz").
@@ -53,14 +55,15 @@ enum class CommandError : std::uint8_t {
     UnknownCommand,
     MissingArgument,
     TooManyArguments,
-    InvalidNumber,        ///< not a number of the expected form
-    NumberOutOfRange,     ///< too many digits, zero rate or divider, negative gain, ...
-    UnknownMode,          ///< not text|binary
-    UnknownFilter,        ///< not classic|robust|classic-fixed|robust-fixed
-    InvalidEulerSequence, ///< not off or one of the 12 sequences (all upper or all lower case)
-    ExpectedOnOff,        ///< not on|off
-    LineTooLong,          ///< the line overflowed the buffer; discarded up to its newline
-    NonPrintable,         ///< a control or non-ASCII byte in the line
+    InvalidNumber,           ///< not a number of the expected form
+    NumberOutOfRange,        ///< too many digits, zero rate or divider, negative gain, ...
+    UnknownMode,             ///< not text|binary
+    UnknownFilter,           ///< not classic|robust|classic-fixed|robust-fixed
+    InvalidEulerSequence,    ///< not off or one of the 12 sequences (all upper or all lower case)
+    ExpectedOnOff,           ///< not on|off
+    LineTooLong,             ///< the line overflowed the buffer; discarded up to its newline
+    NonPrintable,            ///< a control or non-ASCII byte in the line
+    UnknownCalibrationValue, ///< `cal KEY VALUE` with a KEY that names no value
 };
 
 /// One-line reply text for an error (ASCII, no newline).
@@ -77,6 +80,7 @@ constexpr const char* to_string(CommandError e) {
     case CommandError::ExpectedOnOff: return "expected on or off";
     case CommandError::LineTooLong: return "line too long";
     case CommandError::NonPrintable: return "non-printable byte in line";
+    case CommandError::UnknownCalibrationValue: return "unknown calibration value (see help)";
     }
     return "error";
 }
@@ -96,6 +100,7 @@ constexpr const char* to_string(FilterChoice f) {
 inline constexpr const char* kCommandHelp[] = {
     "commands: help status reset mode text|binary rate HZ div N divider N beta B",
     "cal [N] calibrate [N] cal six cal stop cal show cal save cal erase cal chip",
+    "cal ao0..2|ag00..22|go0..2|gg00..22 Q24 (accel/gyro offset/gain, from imu-sim)",
     "filter classic|robust|classic-fixed|robust-fixed raw on|off",
     "euler off|ZYX|zyx|... (upper intrinsic, lower extrinsic)",
 };

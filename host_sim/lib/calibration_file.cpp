@@ -231,8 +231,7 @@ std::string to_json(const Solution& s, Method method) {
     std::string out = "{\n";
     out += "  \"format\": \"" + std::string(kFormat) + "\",\n";
     out += "  \"version\": 1,\n";
-    out += std::string("  \"method\": \"") +
-           (method == Method::SixPosition ? "six-position" : "fit") + "\",\n";
+    out += std::string("  \"method\": \"") + method_name(method) + "\",\n";
     out += "  \"accel_offset_g\": " + array(s.offset_g) + ",\n";
     out += "  \"accel_scale\": " + array(s.scale()) + ",\n";
     out += "  \"accel_gain\": [" + array(s.gain[0]) + ", " + array(s.gain[1]) + ", " +

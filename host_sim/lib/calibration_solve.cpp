@@ -1,5 +1,7 @@
 #include "host_sim/lib/calibration_solve.hpp"
 
+#include "drivers/mpu6050/six_position.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -326,16 +328,33 @@ void solve_gyro_gain(const Capture& capture, const std::vector<Pose>& poses, Sol
     }
 }
 
+namespace {
+/// "missing poses: -x up -y up" for the faces of `missing`.
+std::string missing_faces(const std::vector<int>& missing) {
+    std::string text = "missing poses:";
+    for (const int f : missing) {
+        text += std::string(" ") + kFaceNames[f] + " up";
+    }
+    return text;
+}
+
+void set_ranges(Capture& c, int gyro_fs_dps, int accel_fs_g) {
+    c.gyro_range = mpu6050::gyro_range_from_dps(gyro_fs_dps).value_or(mpu6050::GyroRange::Dps250);
+    c.accel_range = mpu6050::accel_range_from_g(accel_fs_g).value_or(mpu6050::AccelRange::G2);
+}
+} // namespace
+
 Capture capture_from_samples(const SampleFile& file) {
     Capture c;
     c.sample_rate_hz = file.sample_rate_hz;
     const double a_lsb = accel_lsb(file.accel_fs_g);
     const double g_lsb = gyro_lsb(file.gyro_fs_dps);
+    set_ranges(c, file.gyro_fs_dps, file.accel_fs_g);
     c.readings.reserve(file.rows.size());
     for (const SampleRow& r : file.rows) {
-        const std::int16_t a[3] = {r.ax, r.ay, r.az};
-        const std::int16_t g[3] = {r.gx, r.gy, r.gz};
-        c.readings.push_back(reading(a, g, a_lsb, g_lsb));
+        const mpu6050::RawSample raw{{r.ax, r.ay, r.az}, r.temp, {r.gx, r.gy, r.gz}};
+        c.readings.push_back(reading(raw.accel, raw.gyro, a_lsb, g_lsb));
+        c.raw.push_back(raw);
     }
     return c;
 }
@@ -354,6 +373,7 @@ std::optional<Capture> capture_from_trace(const hal::host::Trace& trace, const s
     c.sample_rate_hz = config.sample_rate_hz;
     const double a_lsb = accel_lsb(static_cast<int>(config.accel_fs_g));
     const double g_lsb = gyro_lsb(static_cast<int>(config.gyro_fs_dps));
+    set_ranges(c, static_cast<int>(config.gyro_fs_dps), static_cast<int>(config.accel_fs_g));
     const auto block = mpu6050::addr(mpu6050::Reg::ACCEL_XOUT_H);
     for (const hal::host::TraceRecord& r : trace.records) {
         if (r.op != hal::host::TraceOp::WriteRead || r.tx.size() != 1 || r.tx[0] != block ||
@@ -364,6 +384,7 @@ std::optional<Capture> capture_from_trace(const hal::host::Trace& trace, const s
         std::copy(r.rx.begin(), r.rx.end(), bytes);
         const mpu6050::RawSample s = mpu6050::decode_sample(bytes);
         c.readings.push_back(reading(s.accel, s.gyro, a_lsb, g_lsb));
+        c.raw.push_back(s);
     }
     return c;
 }
@@ -466,10 +487,7 @@ Solution solve(const std::vector<Pose>& poses, Method method) {
             }
         }
         if (!s.missing.empty()) {
-            s.error = "missing poses:";
-            for (const int f : s.missing) {
-                s.error += std::string(" ") + kFaceNames[f] + " up";
-            }
+            s.error = missing_faces(s.missing);
             return s;
         }
         for (std::size_t axis = 0; axis < 3; ++axis) {
@@ -520,6 +538,69 @@ Solution solve(const std::vector<Pose>& poses, Method method) {
     return s;
 }
 
+Solution solve_board(const Capture& capture, const std::vector<Pose>& poses,
+                     mpu6050::CalibrationQ24* board_values) {
+    Solution s;
+    const double rate = std::max(capture.sample_rate_hz, 2.0);
+    // One second of samples per window, as the board's `cal six` and `cal` (200 at 200 Hz).
+    const auto window = static_cast<std::uint16_t>(std::min(rate, 2000.0));
+    mpu6050::SixPosition six{window};
+    mpu6050::StillWindow still;
+    const mpu6050::CalibrationOptions options;
+    bool have_gyro = false;
+    mpu6050::CalibrationQ24 values;
+    for (const mpu6050::RawSample& r : capture.raw) {
+        mpu6050::Sample sample{r, 0, capture.accel_range, capture.gyro_range, false};
+        if (!six.done()) {
+            (void)six.add(sample);
+        }
+        if (!have_gyro) {
+            still.add(r);
+            if (still.count() == options.samples) {
+                if (still.check(options, capture.gyro_range, capture.accel_range).still) {
+                    for (unsigned i = 0; i < 3; ++i) {
+                        values.gyro_offset[i] = still.gyro_mean(i, capture.gyro_range).raw();
+                    }
+                    have_gyro = true;
+                }
+                still.clear();
+            }
+        }
+    }
+    constexpr double kQ24 = 16777216.0;
+    constexpr double kDeg = 180.0 / 3.14159265358979323846;
+    for (std::size_t i = 0; i < 3; ++i) {
+        s.gyro_bias_dps[i] = values.gyro_offset[i] / kQ24 * kDeg;
+    }
+    if (!have_gyro) {
+        s.gyro_note = "no still second for the gyro bias";
+    }
+    for (int f = 0; f < 6; ++f) {
+        if ((six.captured() & (1U << static_cast<unsigned>(f))) == 0U) {
+            s.missing.push_back(f);
+        }
+    }
+    if (!s.missing.empty()) {
+        s.error = missing_faces(s.missing);
+        return s;
+    }
+    values = six.result(values);
+    for (std::size_t i = 0; i < 3; ++i) {
+        s.offset_g[i] = values.accel_offset[i] / kQ24;
+        s.gain[i][i] = values.accel_gain[i][i] / kQ24;
+        s.sensitivity[i][i] = 1.0 / s.gain[i][i];
+    }
+    for (const Pose& p : poses) {
+        s.residual_mg.push_back((norm(apply(s.gain, minus(p.accel_g, s.offset_g))) - 1.0) * 1e3);
+    }
+    s.gyro_note = "board method: gyro gain not measured (the identity)";
+    if (board_values != nullptr) {
+        *board_values = values;
+    }
+    s.ok = true;
+    return s;
+}
+
 mpu6050::SensorCalibration Solution::to_driver() const {
     mpu6050::SensorCalibration c;
     constexpr double kRad = 3.14159265358979323846 / 180.0;
@@ -532,6 +613,42 @@ mpu6050::SensorCalibration Solution::to_driver() const {
         }
     }
     return c;
+}
+
+mpu6050::CalibrationQ24 Solution::to_board() const {
+    constexpr double kRad = 3.14159265358979323846 / 180.0;
+    const auto q24 = [](double v) { return fusion::fixed::Q24::from_double(v).raw(); };
+    mpu6050::CalibrationQ24 c;
+    for (std::size_t i = 0; i < 3; ++i) {
+        c.accel_offset[i] = q24(offset_g[i]);
+        c.gyro_offset[i] = q24(gyro_bias_dps[i] * kRad);
+        for (std::size_t j = 0; j < 3; ++j) {
+            c.accel_gain[i][j] = q24(gain[i][j]);
+            c.gyro_gain[i][j] = q24(gyro_gain[i][j]);
+        }
+    }
+    return c;
+}
+
+std::string board_commands(const mpu6050::CalibrationQ24& values) {
+    std::string out;
+    const auto line = [&out](const std::string& key, std::int32_t v) {
+        out += "cal " + key + " " + std::to_string(v) + "\n";
+    };
+    for (std::size_t part = 0; part < 2; ++part) {
+        const char p = part == 0 ? 'a' : 'g';
+        const std::int32_t* offset = part == 0 ? values.accel_offset : values.gyro_offset;
+        const auto& gain = part == 0 ? values.accel_gain : values.gyro_gain;
+        for (std::size_t i = 0; i < 3; ++i) {
+            line(std::string{p} + "o" + std::to_string(i), offset[i]);
+        }
+        for (std::size_t i = 0; i < 3; ++i) {
+            for (std::size_t j = 0; j < 3; ++j) {
+                line(std::string{p} + "g" + std::to_string(i) + std::to_string(j), gain[i][j]);
+            }
+        }
+    }
+    return out;
 }
 
 } // namespace imu_sim::calibration

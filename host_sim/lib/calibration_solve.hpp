@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "drivers/mpu6050/sample.hpp"
 #include "drivers/mpu6050/sensor_calibration.hpp"
 #include "hal/host/trace_record.hpp"
 #include "host_sim/lib/sample_csv.hpp"
@@ -37,6 +38,10 @@ struct Reading {
 struct Capture {
     std::vector<Reading> readings;
     double sample_rate_hz = 0.0;
+    /// The same samples as register values at their ranges (what a board reads).
+    std::vector<mpu6050::RawSample> raw;
+    mpu6050::GyroRange gyro_range = mpu6050::GyroRange::Dps250;
+    mpu6050::AccelRange accel_range = mpu6050::AccelRange::G2;
 };
 
 /// The readings of a sample CSV (its ranges convert the raw values).
@@ -72,7 +77,15 @@ struct Pose {
 
 std::vector<Pose> detect_poses(const Capture& capture, const DetectOptions& options = {});
 
-enum class Method { SixPosition, Fit };
+/// Board: the board's own computation (`cal six` and `cal` of docs/calibration.md, "On the
+/// board"), run on the capture's register values with the firmware's code: one-second windows,
+/// the integer stillness check, per-axis offset and scale, the gyro bias of the first still
+/// window; what `cal save` would store, to the bit.
+enum class Method { SixPosition, Fit, Board };
+
+constexpr const char* method_name(Method m) {
+    return m == Method::SixPosition ? "six-position" : (m == Method::Fit ? "fit" : "board");
+}
 
 struct Solution {
     bool ok = false;
@@ -93,16 +106,27 @@ struct Solution {
         return {sensitivity[0][0], sensitivity[1][1], sensitivity[2][2]};
     }
     [[nodiscard]] mpu6050::SensorCalibration to_driver() const;
+    /// In a board's Q7.24 integers (g, rad/s), rounded to nearest.
+    [[nodiscard]] mpu6050::CalibrationQ24 to_board() const;
 };
 
 /// Solves from detected poses. No still pose at all: not ok, with the error saying so.
 Solution solve(const std::vector<Pose>& poses, Method method);
+
+/// The board's computation over the whole capture (Method::Board); the residuals are those of
+/// `poses`. `board_values` gets the Q7.24 values a board would store.
+Solution solve_board(const Capture& capture, const std::vector<Pose>& poses,
+                     mpu6050::CalibrationQ24* board_values = nullptr);
 
 /// Fits the gyro gain of an accelerometer solution (`solution.ok`) from the moves between
 /// consecutive poses of `capture` (at least kMinMoves, turning about more than one axis);
 /// otherwise leaves the identity and says why in `gyro_note`.
 void solve_gyro_gain(const Capture& capture, const std::vector<Pose>& poses, Solution& solution);
 inline constexpr std::size_t kMinMoves = 6;
+
+/// The board commands that set `values` as the calibration in use, one per line in the
+/// record's order: `cal ao0 V` .. `cal gg22 V` (firmware/app/command_parser.hpp).
+std::string board_commands(const mpu6050::CalibrationQ24& values);
 
 /// The inverse of a 3 x 3 matrix; nullopt when it is (nearly) singular.
 std::optional<Mat> inverse(const Mat& m);

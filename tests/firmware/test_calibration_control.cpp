@@ -15,6 +15,7 @@
 #include "hal/host/fault_bus.hpp"
 #include "hal/host/sim_clock.hpp"
 #include "hal/ram_flash.hpp"
+#include "host_sim/lib/calibration_solve.hpp"
 #include "host_sim/lib/generate.hpp"
 #include "host_sim/lib/sample_stream.hpp"
 
@@ -273,6 +274,66 @@ TYPED_TEST(CalibrationOnTheBoard, SixPositionFindsTheSimulatorsOffsetsAndScales)
                 << "seed " << seed << " axis " << i;
         }
     }
+}
+
+TYPED_TEST(CalibrationOnTheBoard, TakesAHostCalibrationLineByLineAndKeepsIt) {
+    // imu-sim calibrate's six-position solution (cross-axis terms and gyro gain included) for
+    // the simulator's sensor 42, sent as its --commands lines, then saved and loaded again.
+    imu_sim::ScenarioOptions o;
+    o.name = "six-position";
+    o.duration_s = 95.0;
+    o.seed = 1;
+    o.rest_s = 10.0;
+    imu_sim::SensorModelConfig sensor;
+    sensor.seed = 42;
+    std::string error;
+    auto g = imu_sim::Generator::create(o, sensor, error);
+    ASSERT_TRUE(g) << error;
+    imu_sim::SampleFile file = g->header();
+    imu_sim::SampleRow row{};
+    while (g->next(row)) {
+        file.rows.push_back(row);
+    }
+    namespace cal = imu_sim::calibration;
+    const cal::Capture capture = cal::capture_from_samples(file);
+    const auto poses = cal::detect_poses(capture);
+    cal::Solution solution = cal::solve(poses, cal::Method::SixPosition);
+    cal::solve_gyro_gain(capture, poses, solution);
+    ASSERT_TRUE(solution.ok && solution.gyro_gain_fitted);
+    const mpu6050::CalibrationQ24 want = solution.to_board();
+
+    Flash flash;
+    {
+        Board<TypeParam> b{flash, text_settings(), chip()};
+        b.model.serve(still(3000));
+        ASSERT_TRUE(b.application.bring_up().ok());
+        std::string lines = cal::board_commands(want);
+        std::size_t at = 0;
+        int sent = 0;
+        while (at < lines.size()) {
+            const std::size_t end = lines.find('\n', at);
+            b.command(lines.substr(at, end - at));
+            at = end + 1;
+            ++sent;
+        }
+        EXPECT_EQ(sent, 24);
+        EXPECT_EQ(b.application.counters().command_errors, 0U) << b.uart.bytes;
+        EXPECT_EQ(b.application.calibration().source(), app::CalibrationSource::Set);
+        b.command("cal save");
+        ASSERT_TRUE(b.said("ok: calibration saved"));
+    }
+    Board<TypeParam> next{flash, text_settings(), chip()};
+    next.model.serve(still(3000));
+    ASSERT_TRUE(next.application.bring_up().ok());
+    const auto& got = next.application.calibration().values();
+    std::size_t differing = 0;
+    app::detail::for_each_value(got, [&](std::size_t k, const std::int32_t& v) {
+        app::detail::for_each_value(want, [&](std::size_t j, const std::int32_t& w) {
+            differing += (k == j && v != w) ? 1U : 0U;
+        });
+    });
+    EXPECT_EQ(differing, 0U) << "the board holds the host's values to the bit";
+    EXPECT_NE(got.gyro_gain[1][1], mpu6050::CalibrationQ24::kOne) << "a gyro gain came across";
 }
 
 TYPED_TEST(CalibrationOnTheBoard, SixPositionSaysWhichFacesAreMissingAndCanBeStopped) {

@@ -262,7 +262,7 @@ TEST(CommandParser, SurvivesRandomBytesAndAlwaysRecoversAtTheNextNewline) {
 }
 
 TEST(CommandErrors, HaveAReplyTextEach) {
-    for (int e = 0; e <= static_cast<int>(CommandError::NonPrintable); ++e) {
+    for (int e = 0; e <= static_cast<int>(CommandError::UnknownCalibrationValue); ++e) {
         const std::string text = app::to_string(static_cast<CommandError>(e));
         EXPECT_FALSE(text.empty());
         EXPECT_NE(text, "error") << e;
@@ -284,6 +284,29 @@ TEST(CommandHelp, NamesEveryCommandWord) {
     }
 }
 
+TEST(CommandParser, CalSetsOneValueByItsKey) {
+    const std::pair<const char*, std::uint32_t> keys[] = {
+        {"ao0", 0},  {"ao2", 2},  {"ag00", 3},  {"ag01", 4},  {"ag22", 11},
+        {"go0", 12}, {"GO2", 14}, {"gg00", 15}, {"gg21", 22}, {"gg22", 23},
+    };
+    for (const auto& [key, index] : keys) {
+        const std::string line = std::string("cal ") + key + " -16801234";
+        const auto r = app::parse_command_line(line.c_str(), line.size());
+        ASSERT_TRUE(r.ok()) << line;
+        EXPECT_EQ(r.value().kind, CommandKind::CalSet);
+        EXPECT_EQ(r.value().count, index) << key;
+        EXPECT_EQ(r.value().number.mantissa, -16801234);
+    }
+    for (const char* bad :
+         {"cal ao3 1", "cal ag03 1", "cal xo0 1", "cal a 1", "cal ago0 1", "cal six 1"}) {
+        const auto r = app::parse_command_line(bad, std::strlen(bad));
+        ASSERT_FALSE(r.ok()) << bad;
+        EXPECT_EQ(r.error(), CommandError::UnknownCalibrationValue) << bad;
+    }
+    EXPECT_EQ(app::parse_command_line("cal ao0 1.5", 11).error(), CommandError::InvalidNumber);
+    EXPECT_EQ(app::parse_command_line("cal ao0 x", 9).error(), CommandError::InvalidNumber);
+}
+
 TEST(CommandParser, CalTakesACountOrOneOfItsWords) {
     const std::pair<const char*, CommandKind> cases[] = {
         {"cal", CommandKind::Calibrate},          {"cal 300", CommandKind::Calibrate},
@@ -300,7 +323,9 @@ TEST(CommandParser, CalTakesACountOrOneOfItsWords) {
     const auto bad = app::parse_command_line("cal sixx", 8);
     ASSERT_FALSE(bad.ok());
     EXPECT_EQ(bad.error(), CommandError::InvalidNumber);
-    EXPECT_EQ(app::parse_command_line("cal save now", 12).error(), CommandError::TooManyArguments);
+    EXPECT_EQ(app::parse_command_line("cal save now", 12).error(),
+              CommandError::UnknownCalibrationValue);
+    EXPECT_EQ(app::parse_command_line("cal ao0 1 2", 11).error(), CommandError::TooManyArguments);
 }
 
 } // namespace

@@ -65,3 +65,23 @@ add_test(NAME imu_sim.calibrate.e2e_smooth_inclination
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/calibrate_e2e.sh $<TARGET_FILE:imu-sim>
                  ${_cal_dir}/e2e 0.2)
 set_tests_properties(imu_sim.calibrate.e2e_smooth_inclination PROPERTIES TIMEOUT 300)
+# The same with what the board computes itself (`cal six` and `cal`: per-axis accelerometer
+# offset and scale, gyro bias, no gyro gain): better than raw, and within 0.75 degrees of the
+# ideal runs (measured 1.056 against 0.349; the simulated gyro's scale errors of up to 2 % are
+# what is left, docs/calibration.md).
+add_test(NAME imu_sim.calibrate.e2e_smooth_inclination_board
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/calibrate_e2e.sh $<TARGET_FILE:imu-sim>
+                 ${_cal_dir}/e2e_board 0.75 board)
+set_tests_properties(imu_sim.calibrate.e2e_smooth_inclination_board PROPERTIES TIMEOUT 300)
+
+# The board commands of a calibration: 24 lines, the record's order.
+add_test(NAME imu_sim.calibrate.board_commands
+         COMMAND imu-sim calibrate ${_cal_dir}/six.csv --method board
+                 --commands ${_cal_dir}/cal.cmds)
+set_tests_properties(imu_sim.calibrate.board_commands PROPERTIES FIXTURES_REQUIRED cal_six
+    FIXTURES_SETUP cal_cmds
+    PASS_REGULAR_EXPRESSION "method board.*accel cross-axis    xy \\+0.00000")
+add_test(NAME imu_sim.calibrate.board_commands_file
+         COMMAND ${CMAKE_COMMAND} -E cat ${_cal_dir}/cal.cmds)
+set_tests_properties(imu_sim.calibrate.board_commands_file PROPERTIES FIXTURES_REQUIRED cal_cmds
+    PASS_REGULAR_EXPRESSION "^cal ao0 -195[0-9][0-9][0-9]\ncal ao1 -6[0-9]+\n(cal [ag][og][0-2]+ -?[0-9]+\n)+cal gg22 16777216\n$")

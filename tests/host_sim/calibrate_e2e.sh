@@ -3,16 +3,18 @@
 # walkthrough (seeds 1-10, the same sensor: --sensor-seed) without and with that calibration,
 # and against the ideal sensor's runs of the same motion; prints the inclination RMSE of each and
 # their means. Fails unless the calibration brings the mean within MAX_GAP degrees of the ideal
-# runs'. Usage: calibrate_e2e.sh IMU_SIM WORKDIR MAX_GAP
+# runs'. METHOD is calibrate's --method (six, fit or board: what the board itself computes).
+# Usage: calibrate_e2e.sh IMU_SIM WORKDIR MAX_GAP [METHOD]
 set -euo pipefail
 sim=$1
 dir=$2
 max_gap=$3
+method=${4:-six}
 mkdir -p "$dir"
 cd "$dir"
 rmse() { "$sim" eval --truth "$1" "$2" | sed -n 's/^incl_rmse_deg=//p'; }
 "$sim" gen --scenario six-position --duration 95 --seed 1 --sensor-seed 42 -o six.csv 2>/dev/null
-"$sim" calibrate six.csv -o cal.json >/dev/null
+"$sim" calibrate six.csv --method "$method" -o cal.json >/dev/null
 sum_raw=0 sum_cal=0 sum_ideal=0
 for seed in 1 2 3 4 5 6 7 8 9 10; do
     "$sim" gen --scenario smooth --seed "$seed" --sensor-seed 42 -o "s$seed.csv" \

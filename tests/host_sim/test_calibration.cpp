@@ -4,6 +4,7 @@
 // tests/data/mpu6050_real.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -93,6 +94,42 @@ TEST(CalibrationSixPosition, FindsTheSimulatorsOffsetsScalesAndCrossAxisTerms) {
         std::printf("six-position seed %llu: offset error %.3f mg, scale error %.4f %%\n",
                     static_cast<unsigned long long>(seed), worst_offset * 1e3, worst_scale * 1e2);
     }
+}
+
+TEST(CalibrationBoard, TheBoardsOwnComputationFindsTheSimulatorsOffsetsAndScales) {
+    // --method board: the firmware's six-position session (integer, one-second windows, the
+    // diagonal only) on the capture's register values.
+    for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+        const Simulated sim = six_position(seed, 100 + seed);
+        const auto poses = cal::detect_poses(sim.capture);
+        mpu6050::CalibrationQ24 board{};
+        const cal::Solution s = cal::solve_board(sim.capture, poses, &board);
+        expect_matches_truth(s, sim, "board", seed);
+        for (std::size_t i = 0; i < 3; ++i) {
+            EXPECT_EQ(board.accel_offset[i], fusion::fixed::Q24::from_double(s.offset_g[i]).raw())
+                << "the same values";
+            // The board's gyro bias (its first still second) against the model's mean bias.
+            EXPECT_NEAR(s.gyro_bias_dps[i], sim.mean_gyro_bias_dps[i], 0.05) << seed;
+        }
+    }
+}
+
+TEST(CalibrationBoard, ReportsTheMissingFaces) {
+    const Simulated sim = six_position(3, 7, 20.0);
+    const cal::Solution s = cal::solve_board(sim.capture, cal::detect_poses(sim.capture));
+    ASSERT_FALSE(s.ok);
+    EXPECT_EQ(s.error, "missing poses: -x up -y up -z up");
+}
+
+TEST(CalibrationBoard, CommandsNameEveryValueInTheRecordsOrder) {
+    mpu6050::CalibrationQ24 c;
+    c.accel_offset[1] = -5;
+    c.gyro_gain[2][1] = 77;
+    const std::string text = cal::board_commands(c);
+    EXPECT_EQ(text.substr(0, 31), "cal ao0 0\ncal ao1 -5\ncal ao2 0\n");
+    EXPECT_NE(text.find("\ncal ag00 16777216\ncal ag01 0\n"), std::string::npos);
+    EXPECT_NE(text.find("\ncal gg21 77\ncal gg22 16777216\n"), std::string::npos);
+    EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 24);
 }
 
 TEST(CalibrationFit, FindsTheOffsetsAndScalesFromRandomPosesAlone) {
