@@ -1,6 +1,7 @@
-// The application on a real board: banner, I2C1 and the MPU-6050 brought up, then the
-// timer-paced sample loop with UART commands between samples. Text output by default, so a
-// serial terminal shows it at once (`mode binary` switches to framed packets).
+// The application on a real board: banner, I2C1 and the MPU-6050 brought up (the calibration
+// record in the board's flash region loaded at the first bring-up), then the timer-paced sample
+// loop with UART commands between samples. Text output by default, so a serial terminal shows it
+// at once (`mode binary` switches to framed packets).
 #include <cstdint>
 #include <new> // placement new only: the application lives in static storage
 
@@ -10,20 +11,25 @@
 #include "firmware/boards/board.hpp"
 
 #if defined(FIRMWARE_BOARD_STM32F411)
+#include "hal/stm32f4/flash.hpp"
 #include "hal/stm32f4/i2c.hpp"
 using I2cBus = hal::stm32f4::I2c1;
+using CalibrationFlash = hal::stm32f4::FlashSector7; // the last sector (stm32f411ce.ld)
 #elif defined(FIRMWARE_BOARD_STM32F103)
+#include "hal/stm32f1/flash.hpp"
 #include "hal/stm32f1/i2c.hpp"
 using I2cBus = hal::stm32f1::I2c1;
+using CalibrationFlash = hal::stm32f1::FlashPage63; // the last page (stm32f103c8.ld)
 #else
 #error "board_main.cpp is for the real boards (FIRMWARE_BOARD_STM32F411 or _STM32F103)"
 #endif
 
 #if defined(FIRMWARE_FILTER_FLOAT)
-using Filters = app::FilterBank<float>;
+using Scalar = float;
 #else
-using Filters = app::FilterBank<fusion::fixed::Q24>;
+using Scalar = fusion::fixed::Q24;
 #endif
+using Filters = app::FilterBank<Scalar>;
 
 #ifndef FIRMWARE_VERSION
 #error "FIRMWARE_VERSION must be defined by the build"
@@ -45,11 +51,14 @@ static_assert(app::is_valid(kSettings));
 /// The filter coefficients from those settings, at compile time (no float maths at run time on
 /// a core without an FPU; the float boards still change the gain with `beta`).
 constexpr Filters::Coefficients kFilterCoefficients = Filters::coefficients(kSettings.filters);
-using App = app::Application<I2cBus, Clock, hal::stm32::Usart, Filters>;
+/// The calibration applied in the filter's scalar type (sensor_calibration.hpp), kept in flash.
+using App = app::Application<I2cBus, Clock, hal::stm32::Usart, Filters,
+                             mpu6050::CalibrationModel<Scalar>, CalibrationFlash>;
 
 constexpr std::uint32_t kI2cHz = 400'000;
 alignas(I2cBus) unsigned char g_i2c_storage[sizeof(I2cBus)];
 alignas(App) unsigned char g_app_storage[sizeof(App)];
+CalibrationFlash g_calibration_flash;
 
 void banner() {
     auto& out = board::console();
@@ -79,6 +88,7 @@ int app_main() {
     }
     App* application =
         new (g_app_storage) App{*i2c, clock, board::console(), kSettings, kFilterCoefficients};
+    application->attach_storage(g_calibration_flash);
 
     // Bring-up, retried for ever with the back-off inside (a sensor plugged in later is found).
     while (!application->bring_up().ok()) {

@@ -105,12 +105,24 @@ TEST(CalibrationBoard, TheBoardsOwnComputationFindsTheSimulatorsOffsetsAndScales
         mpu6050::CalibrationQ24 board{};
         const cal::Solution s = cal::solve_board(sim.capture, poses, &board);
         expect_matches_truth(s, sim, "board", seed);
+        double worst_offset = 0.0;
+        double worst_scale = 0.0;
+        double worst_gyro = 0.0;
         for (std::size_t i = 0; i < 3; ++i) {
+            worst_offset = std::max(worst_offset, std::fabs(s.offset_g[i] - sim.offset_g[i]));
+            worst_scale =
+                std::max(worst_scale, std::fabs(s.sensitivity[i][i] / sim.matrix[i][i] - 1.0));
+            worst_gyro =
+                std::max(worst_gyro, std::fabs(s.gyro_bias_dps[i] - sim.mean_gyro_bias_dps[i]));
             EXPECT_EQ(board.accel_offset[i], fusion::fixed::Q24::from_double(s.offset_g[i]).raw())
                 << "the same values";
             // The board's gyro bias (its first still second) against the model's mean bias.
             EXPECT_NEAR(s.gyro_bias_dps[i], sim.mean_gyro_bias_dps[i], 0.05) << seed;
         }
+        std::printf("board seed %llu: offset error %.3f mg, scale error %.4f %%, gyro bias error "
+                    "%.4f deg/s\n",
+                    static_cast<unsigned long long>(seed), worst_offset * 1e3, worst_scale * 1e2,
+                    worst_gyro);
     }
 }
 
