@@ -7,6 +7,7 @@
 // scale = (up - down) / 2, so the correction is gain = 1 / scale after subtracting the offset.
 // Integer only (Q7.24): the fixed-point builds run it too. Cross-axis terms need poses off the
 // faces: the host's fit (imu-sim calibrate --method fit) computes them.
+#include <cstddef>
 #include <cstdint>
 
 #include "drivers/mpu6050/calibration.hpp"
@@ -60,7 +61,7 @@ class SixPosition {
     /// part kept). Only meaningful when done().
     [[nodiscard]] CalibrationQ24 result(const CalibrationQ24& base) const {
         CalibrationQ24 c = base;
-        for (unsigned i = 0; i < 3U; ++i) {
+        for (std::size_t i = 0; i < 3U; ++i) {
             const std::int64_t up = reading_[2 * i];
             const std::int64_t down = reading_[2 * i + 1];
             c.accel_offset[i] = static_cast<std::int32_t>((up + down) / 2);

@@ -213,7 +213,9 @@ template <class Loop, class Output, class Flash> class CalibrationControl {
                 r.gyro_range = loop_.sensor().config().gyro_range;
                 r.accel_range = loop_.sensor().config().accel_range;
                 r.values = state_.values;
-                return report_flash(save_record(*flash_, r), "ok: calibration saved");
+                const hal::FlashStatus s = save_record(*flash_, r);
+                loop_.restart(); // the erase stalled the core: the next dt is the nominal one
+                return report_flash(s, "ok: calibration saved");
             }
         }
         return unavailable();
