@@ -323,4 +323,21 @@ TEST(CalibrationReal, TheGyroBiasOfTheUnmovedMpu6050RecordingIsTheStatedOne) {
     EXPECT_EQ(s.missing.size(), 5U);
 }
 
+TEST(CalibrationBoard, TheBoardsGyroBiasOfTheRealRecordingIsTheStatedOne) {
+    // The board's `cal` (one still second, integer) on the same unmoved recording: within the
+    // noise of one second of samples (0.05 deg/s) of the README's (4.53, 0.05, 1.12) deg/s.
+    const auto loaded =
+        imu_sim::load_sample_csv(std::string(TEST_DATA_DIR) +
+                                 "/mpu6050_real/sunsided_unmoved-with-x-pointing-forward.csv.gz");
+    ASSERT_TRUE(loaded.file) << loaded.error;
+    const cal::Capture capture = cal::capture_from_samples(*loaded.file);
+    const cal::Solution s = cal::solve_board(capture, cal::detect_poses(capture));
+    EXPECT_NEAR(s.gyro_bias_dps[0], 4.53, 0.05);
+    EXPECT_NEAR(s.gyro_bias_dps[1], 0.05, 0.05);
+    EXPECT_NEAR(s.gyro_bias_dps[2], 1.12, 0.05);
+    std::printf("sunsided unmoved, board method: gyro bias %.4f %.4f %.4f deg/s\n",
+                s.gyro_bias_dps[0], s.gyro_bias_dps[1], s.gyro_bias_dps[2]);
+    EXPECT_EQ(s.missing.size(), 5U);
+}
+
 } // namespace
