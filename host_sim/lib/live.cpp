@@ -92,8 +92,11 @@ void run(hal::linux_os::I2cDevIo& io, LiveTime& time, const app::AppSettings& se
     Recorder bus{i2c, time_clock};
     AppClock clock{bus, time_clock, options.stop};
     UartString uart;
-    app::Application<Recorder, AppClock, UartString, Filters> application{
+    using Calibration = mpu6050::CalibrationModel<typename Filters::Scalar>;
+    app::Application<Recorder, AppClock, UartString, Filters, Calibration> application{
         bus, clock, uart, settings, Filters::coefficients(settings.filters)};
+    application.set_calibration(
+        Calibration::from(options.calibration.value_or(mpu6050::SensorCalibration{})));
     (void)application.filters().select(choice);
 
     decode::DecodeRun decoded;

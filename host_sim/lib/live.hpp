@@ -16,6 +16,7 @@
 #include <string>
 
 #include "drivers/mpu6050/health.hpp"
+#include "drivers/mpu6050/sensor_calibration.hpp"
 #include "firmware/app/app_settings.hpp"
 #include "firmware/protocol/output.hpp"
 #include "hal/host/trace_record.hpp"
@@ -50,6 +51,9 @@ struct LiveOptions {
     std::optional<std::uint64_t> max_samples; ///< stop after this many estimates
     std::optional<double> max_seconds;        ///< stop after this long (the run's clock)
     const std::atomic<bool>* stop = nullptr;  ///< set (e.g. by SIGINT) to stop after a sample
+    /// Applied to every sample before the filter, as `replay --calibration` does (the recording
+    /// stays raw: replayed with the same calibration it gives the same rows).
+    std::optional<mpu6050::SensorCalibration> calibration;
     /// Each estimate row as it is decoded (decode's rows); when empty (and on_sample too) they
     /// go to LiveRun::rows.
     std::function<void(const EstimateRow&)> on_row;

@@ -7,6 +7,7 @@
 #include "hal/linux/kernel_io.hpp"
 #include "hal/linux/monotonic_clock.hpp"
 #include "host_sim/lib/app_replay.hpp"
+#include "host_sim/lib/calibration_file.hpp"
 #include "host_sim/lib/cli.hpp"
 #include "host_sim/lib/decode_output.hpp"
 #include "host_sim/lib/estimate_csv.hpp"
@@ -73,6 +74,8 @@ int live_command(const std::vector<std::string>& args, const LiveDevice& device)
           "protocol between application and decoder: binary (default) or "
           "text"},
          {"record", '\0', "TRACE", "save the bus traffic as a register trace (imu-sim replay)"},
+         {"calibration", '\0', "CAL.json",
+          "correct every sample before the filter (imu-sim calibrate -o CAL.json)"},
          {"uart-out", '\0', "FILE", "also keep the application's UART bytes"},
          {"timeout", '\0', "MS", "per-transfer timeout, in 10 ms steps (default 100)"},
          {"duration", '\0', "S", "stop after S seconds"},
@@ -138,9 +141,16 @@ int live_command(const std::vector<std::string>& args, const LiveDevice& device)
     const std::string output = *parsed->get("output");
     const auto record = parsed->get("record");
     const auto uart_out = parsed->get("uart-out");
-    if (!io::check_distinct({options.device}, {output, record.value_or(""), uart_out.value_or("")},
-                            error)) {
+    const auto calibration = parsed->get("calibration");
+    if (!io::check_distinct({options.device, calibration.value_or("")},
+                            {output, record.value_or(""), uart_out.value_or("")}, error)) {
         return parser.failure(error);
+    }
+    if (calibration) {
+        options.calibration = calibration::read_calibration_file(*calibration, error);
+        if (!options.calibration) {
+            return parser.failure(error);
+        }
     }
 
     const auto bus = device.open(options.device, static_cast<std::uint32_t>(timeout_ms), error);

@@ -102,6 +102,31 @@ TEST_P(LiveReplay, RecordingReplaysToBitIdenticalRowsWithFaults) {
 INSTANTIATE_TEST_SUITE_P(EveryFilter, LiveReplay,
                          ::testing::Values("robust", "classic", "robust-fixed", "classic-fixed"));
 
+TEST(LiveCalibration, IsAppliedAndTheRawRecordingReplaysWithItToTheSameRows) {
+    mpu6050::SensorCalibration c;
+    c.accel_offset_g[0] = 0.02f; // 20 mg: about 1.1 degrees of tilt
+    c.gyro_offset_rad_s[2] = 0.01f;
+    c.accel_gain[1][1] = 1.01f;
+    imu_sim::LiveOptions options;
+    options.max_samples = 300;
+    Sim plain_sim;
+    const imu_sim::LiveRun plain = imu_sim::run_live(plain_sim.io, plain_sim.time, options);
+    options.calibration = c;
+    Sim sim;
+    const imu_sim::LiveRun run = imu_sim::run_live(sim.io, sim.time, options);
+    ASSERT_TRUE(run.error.empty()) << run.error;
+    ASSERT_EQ(run.rows.size(), plain.rows.size());
+    EXPECT_NE(run.rows.back().qy, plain.rows.back().qy) << "the calibration changes the estimate";
+    EXPECT_EQ(run.trace.records.size(), plain.trace.records.size()) << "the recording stays raw";
+    const auto parsed = imu_sim::parse_trace(imu_sim::format_trace(run.trace), "live.trace");
+    ASSERT_TRUE(parsed.trace) << parsed.error;
+    imu_sim::AppReplayOptions replay;
+    replay.calibration = c;
+    const auto replayed = imu_sim::replay_through_app(*parsed.trace, "live.trace", replay);
+    ASSERT_TRUE(replayed.error.empty()) << replayed.error;
+    expect_identical(run.rows, replayed.rows);
+}
+
 TEST(LiveReplayText, TextProtocolReplaysIdenticallyToo) {
     Sim sim;
     imu_sim::LiveOptions options;
