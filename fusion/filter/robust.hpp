@@ -9,7 +9,10 @@
 //     Butterworth (u' = (a - r) / tau, r' = (u - r) / (tau / 2), kept as r and v = u - r) or a
 //     first-order one (r += (dt / tau) (a - r)). Linear accelerations average out in that frame
 //     while gravity does not (idea and filter: VQF, Laidig & Seel 2023, sec. 3.2, which filters in
-//     the inertial frame; here the same filter expressed in sensor axes);
+//     the inertial frame; here the same filter expressed in sensor axes); its rate 1 / tau is
+//     raised by the body rate averaged over tau divided by an angle (accel_rotation_rad), since
+//     the gyro's scale and axis errors that the transport carries into it grow with the angle
+//     turned;
 //  3. the gradient step toward that reference with gain beta, with a start-up ramp;
 //  4. gyro bias: Madgwick's zeta term (report eq. 47-48, w_eps = 2 q* (x) s_hat) and a rest
 //     detector (gyro steady and close to the bias, accelerometer close to the reference) that
@@ -33,7 +36,8 @@ template <class T> class Robust : public FilterBase<T> {
     /// Settings converted to T once (constexpr: for fixed point, at compile time).
     struct Coefficients {
         T beta, max_dt;
-        T inv_accel_tau; ///< 1 / accel_tau_s; 0 = raw accelerometer as reference
+        T inv_accel_tau;      ///< 1 / accel_tau_s; 0 = raw accelerometer as reference
+        T inv_accel_rotation; ///< 1 / accel_rotation_rad; 0 = off
         T startup_gain, startup_time, startup_slope; ///< slope = (gain - beta) / time
         T zeta;
         typename A::Norm2 rest_dev2, rest_max2, rest_acc2;
@@ -80,6 +84,7 @@ template <class T> class Robust : public FilterBase<T> {
         return {A::from_settings(s.beta),
                 A::from_settings(s.max_dt_s < A::dt_limit ? s.max_dt_s : A::dt_limit),
                 s.accel_tau_s > 0.0f ? from_real(one / real(s.accel_tau_s)) : T(0),
+                s.accel_rotation_rad > 0.0f ? from_real(one / real(s.accel_rotation_rad)) : T(0),
                 A::from_settings(s.startup_gain),
                 A::from_settings(s.startup_time_s),
                 ramp ? from_real(real(s.startup_gain - s.beta) / real(s.startup_time_s)) : T(0),
@@ -115,7 +120,7 @@ template <class T> class Robust : public FilterBase<T> {
     void reset() {
         this->reset_base();
         bias_ = ref_ = ref_lead_ = gyro_mean_ = accel_mean_ = Vec3<T>{T(0), T(0), T(0)};
-        elapsed_ = rest_elapsed_ = recovery_left_ = T(0);
+        elapsed_ = rest_elapsed_ = recovery_left_ = turn_ = T(0);
         flags_ = Flags{};
     }
     constexpr Flags flags() const { return flags_; }
@@ -215,6 +220,15 @@ template <class T> class Robust : public FilterBase<T> {
             // per sample, which outgrows the filter's damping 2 dt / tau at fast rates.
             transport(ref_lead_, th);
         }
+        T k = dt * c_.inv_accel_tau;
+        if (c_.inv_accel_rotation > T(0)) {
+            // The angle turned per sample (|th|_1 <= 1.5), over accel_rotation_rad (>= 10 rad):
+            // its mean over tau, turn_ <= 0.15, is added to the rate dt / tau.
+            const T turn =
+                A::mul(magnitude(th.x) + magnitude(th.y) + magnitude(th.z), c_.inv_accel_rotation);
+            turn_ += A::mul(turn - turn_, k);
+            k += turn_;
+        }
         if (c_.reject) {
             const typename A::Norm2 n2 = A::sq3(a.x, a.y, a.z);
             flags_.accel_rejected = n2 < c_.reject_lo2 || c_.reject_hi2 < n2;
@@ -222,7 +236,6 @@ template <class T> class Robust : public FilterBase<T> {
                 return;
             }
         }
-        const T k = dt * c_.inv_accel_tau;
         if (c_.butterworth) {
             // 1 / (1 + s tau + s^2 tau^2 / 2): u' = (a - r) / tau, r' = (u - r) / (tau / 2), in
             // r and v = u - r: u += k (a - r), then r += 2 k (u - r), v = u - r.
@@ -270,6 +283,7 @@ template <class T> class Robust : public FilterBase<T> {
             return {v.x * s, v.y * s, v.z * s};
         }
     }
+    static FUSION_INLINE T magnitude(T v) { return v < T(0) ? -v : v; }
     static FUSION_INLINE Vec3<T> cross(const Vec3<T>& a, const Vec3<T>& b) {
         if constexpr (A::bounds_inputs) {
             return a.cross(b);
@@ -322,6 +336,7 @@ template <class T> class Robust : public FilterBase<T> {
     Vec3<T> gyro_mean_{T(0), T(0), T(0)};
     Vec3<T> accel_mean_{T(0), T(0), T(0)};
     T elapsed_ = T(0), rest_elapsed_ = T(0), recovery_left_ = T(0);
+    T turn_ = T(0); ///< mean angle turned per sample / accel_rotation_rad (low-pass over tau)
     Flags flags_{};
 };
 

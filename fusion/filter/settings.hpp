@@ -10,14 +10,15 @@ namespace fusion::filter {
 
 enum class SettingsError : std::uint8_t {
     Ok,
-    BetaOutOfRange,        ///< beta must be in [0, 10] rad/s
-    MaxDtOutOfRange,       ///< max_dt_s must be in (0, 100] s
-    AccelTauOutOfRange,    ///< accel_tau_s must be 0 (off) or in [0.01, 100] s
-    StartupOutOfRange,     ///< startup_gain in [0, 10], startup_time_s in [0, 60] s
-    ZetaOutOfRange,        ///< zeta must be in [0, 1] rad/s^2
-    RestOutOfRange,        ///< rest thresholds > 0 and times in (0, 600] s
-    GyroRangeOutOfRange,   ///< gyro_range_dps must be 0 (off) or in [100, 5000] deg/s
-    AccelRejectOutOfRange, ///< accel_reject_g must be 0 (off) or in (0, 16] g
+    BetaOutOfRange,          ///< beta must be in [0, 10] rad/s
+    MaxDtOutOfRange,         ///< max_dt_s must be in (0, 100] s
+    AccelTauOutOfRange,      ///< accel_tau_s must be 0 (off) or in [0.01, 100] s
+    StartupOutOfRange,       ///< startup_gain in [0, 10], startup_time_s in [0, 60] s
+    ZetaOutOfRange,          ///< zeta must be in [0, 1] rad/s^2
+    RestOutOfRange,          ///< rest thresholds > 0 and times in (0, 600] s
+    GyroRangeOutOfRange,     ///< gyro_range_dps must be 0 (off) or in [100, 5000] deg/s
+    AccelRejectOutOfRange,   ///< accel_reject_g must be 0 (off) or in (0, 16] g
+    AccelRotationOutOfRange, ///< accel_rotation_rad must be 0 (off) or in [10, 10000] rad
 };
 
 /// Human-readable name of a settings error.
@@ -33,6 +34,8 @@ constexpr const char* to_string(SettingsError e) {
     case SettingsError::RestOutOfRange: return "rest thresholds must be > 0, times in (0, 600] s";
     case SettingsError::GyroRangeOutOfRange: return "gyro_range_dps must be 0 or in [100, 5000]";
     case SettingsError::AccelRejectOutOfRange: return "accel_reject_g must be 0 or in (0, 16] g";
+    case SettingsError::AccelRotationOutOfRange:
+        return "accel_rotation_rad must be 0 or in [10, 10000] rad";
     }
     return "unknown";
 }
@@ -57,6 +60,12 @@ struct RobustSettings {
     /// is still tau but which passes far less linear acceleration above the cutoff (1/(w tau)^2
     /// instead of 1/(w tau)); false = first order, 1 / (1 + s tau).
     bool accel_butterworth = true;
+    /// The reference low-pass's memory in rotated angle (0 = off): its rate 1 / accel_tau_s is
+    /// raised by w / accel_rotation_rad, w the body rate (|wx| + |wy| + |wz|, rad/s) averaged over
+    /// accel_tau_s, so the reference forgets over accel_tau_s seconds and over about
+    /// accel_rotation_rad radians of rotation, whichever comes first. A gyro's scale and axis
+    /// errors grow with the angle turned, not with time (docs/filters.md, part 2).
+    float accel_rotation_rad = 100.0f;
     /// Start-up ramp: gain falls linearly from startup_gain to beta over startup_time_s.
     float startup_gain = 2.0f;
     float startup_time_s = 3.0f;
@@ -125,6 +134,9 @@ constexpr SettingsError validate(const RobustSettings& s) {
     }
     if (!(is_off(s.accel_reject_g) || in_range(s.accel_reject_g, 1e-6f, 16.0f))) {
         return SettingsError::AccelRejectOutOfRange;
+    }
+    if (!(is_off(s.accel_rotation_rad) || in_range(s.accel_rotation_rad, 10.0f, 10000.0f))) {
+        return SettingsError::AccelRotationOutOfRange;
     }
     return SettingsError::Ok;
 }

@@ -76,6 +76,7 @@ std::vector<Field> fields(fusion::filter::RobustSettings& s) {
             {"max_dt_s", &s.max_dt_s, nullptr},
             {"accel_tau_s", &s.accel_tau_s, nullptr},
             {"accel_butterworth", nullptr, &s.accel_butterworth},
+            {"accel_rotation_rad", &s.accel_rotation_rad, nullptr},
             {"startup_gain", &s.startup_gain, nullptr},
             {"startup_time_s", &s.startup_time_s, nullptr},
             {"zeta", &s.zeta, nullptr},

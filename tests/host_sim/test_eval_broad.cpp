@@ -1,8 +1,8 @@
 // The accuracy table on the eight BROAD DEV trials (tests/data/broad/README.md): classic
 // reproduces the README's Madgwick beta = 0.033 figures within 0.1 deg; robust is no worse than
-// 1.1 times VQF 6D on any trial and beats VQF's mean (0.776 deg; robust is at 0.670, the
-// docs/accuracy.md table, so 0.70 is the regression bound); robust-fixed is within 0.02 deg of
-// robust.
+// 1.1 times VQF 6D on any trial and beats VQF's mean (0.776 deg) with a mean of at most 0.65 deg
+// (the target; robust is at 0.641, the docs/accuracy.md table); robust-fixed is within 0.02 deg
+// of robust.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -62,7 +62,7 @@ TEST(BroadAccuracy, EightTrialTableMeetsTheTargets) {
     const double mean = robust_sum / kTrialCount;
     std::printf("robust mean %.4f deg (VQF %.3f)\n", mean, kVqfMean);
     EXPECT_LT(mean, kVqfMean);
-    EXPECT_LE(mean, 0.70);
+    EXPECT_LE(mean, 0.65);
 }
 
 TEST(BroadAccuracy, ClassicOnTrial02MatchesTheIndependentFloat64Figure) {

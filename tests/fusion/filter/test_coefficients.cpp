@@ -26,7 +26,8 @@ using fusion::fixed::Q24;
 /// Every coefficient of Robust as double, in declaration order, from the former all-double
 /// formulas (rounding to T is left to the caller).
 struct Reference {
-    double beta, max_dt, inv_accel_tau, startup_gain, startup_time, startup_slope, zeta;
+    double beta, max_dt, inv_accel_tau, inv_accel_rotation, startup_gain, startup_time,
+        startup_slope, zeta;
     double rest_dev2, rest_max2, rest_acc2, rest_time, inv_rest_lpf_tau, inv_rest_bias_tau;
     double reject_lo2, reject_hi2, gyro_limit, recovery_time;
 };
@@ -41,6 +42,7 @@ Reference reference(const RobustSettings& s, double dt_limit) {
     return {d(s.beta),
             d(s.max_dt_s) < dt_limit ? d(s.max_dt_s) : dt_limit,
             s.accel_tau_s > 0.0f ? 1.0 / d(s.accel_tau_s) : 0.0,
+            s.accel_rotation_rad > 0.0f ? 1.0 / d(s.accel_rotation_rad) : 0.0,
             d(s.startup_gain),
             d(s.startup_time_s),
             s.startup_time_s > 0.0f ? d(s.startup_gain - s.beta) / d(s.startup_time_s) : 0.0,
@@ -67,6 +69,7 @@ std::vector<Named> pair_up(const Reference& r, const Robust<float>::Coefficients
     return {{"beta", r.beta, c.beta},
             {"max_dt", r.max_dt, c.max_dt},
             {"inv_accel_tau", r.inv_accel_tau, c.inv_accel_tau},
+            {"inv_accel_rotation", r.inv_accel_rotation, c.inv_accel_rotation},
             {"startup_gain", r.startup_gain, c.startup_gain},
             {"startup_time", r.startup_time, c.startup_time},
             {"startup_slope", r.startup_slope, c.startup_slope},
@@ -169,6 +172,7 @@ TEST(FilterCoefficients, FloatCoefficientsOfRandomSettingsAreWithinTwoUlpOfDoubl
         RobustSettings s;
         s.beta = 10.0f * unit(rng);
         s.accel_tau_s = 0.01f + 99.0f * unit(rng);
+        s.accel_rotation_rad = 10.0f + 9990.0f * unit(rng);
         s.startup_gain = 10.0f * unit(rng);
         s.startup_time_s = 60.0f * unit(rng);
         s.rest_gyro_dev_dps = 0.01f + 20.0f * unit(rng);
@@ -197,6 +201,7 @@ TEST(FilterCoefficients, FixedPointDefaultsEqualTheAllDoubleComputation) {
     EXPECT_EQ(c.beta.raw(), q(r.beta));
     EXPECT_EQ(c.max_dt.raw(), q(r.max_dt));
     EXPECT_EQ(c.inv_accel_tau.raw(), q(r.inv_accel_tau));
+    EXPECT_EQ(c.inv_accel_rotation.raw(), q(r.inv_accel_rotation));
     EXPECT_EQ(c.startup_gain.raw(), q(r.startup_gain));
     EXPECT_EQ(c.startup_time.raw(), q(r.startup_time));
     EXPECT_EQ(c.startup_slope.raw(), q(r.startup_slope));

@@ -159,6 +159,11 @@ TEST(FilterSettings, ValidationRejectsOutOfRangeValuesAndKeepsThePreviousSetting
     s.gyro_range_dps = 50.0f;
     EXPECT_EQ(f.configure(s), SettingsError::GyroRangeOutOfRange);
     s = {};
+    s.accel_rotation_rad = 5.0f;
+    EXPECT_EQ(f.configure(s), SettingsError::AccelRotationOutOfRange);
+    s.accel_rotation_rad = 0.0f; // off
+    EXPECT_EQ(f.configure(s), SettingsError::Ok);
+    s = {};
     s.beta = std::numeric_limits<float>::quiet_NaN();
     EXPECT_EQ(f.configure(s), SettingsError::BetaOutOfRange);
     EXPECT_EQ(f.configure(fusion::filter::RobustSettings{}), SettingsError::Ok);
