@@ -43,10 +43,42 @@ constexpr std::uint32_t isqrt32(std::uint32_t v) {
     return root;
 }
 
+namespace detail {
+constexpr std::uint32_t times(double v, double k) {
+    return static_cast<std::uint32_t>(v * k + 0.5);
+}
+} // namespace detail
+
 /// LSB per 10 deg/s by FS_SEL: the sensitivity table (convert.hpp) times ten, exact integers.
-inline constexpr std::uint32_t kGyroLsbPer10Dps[4] = {1310, 655, 328, 164};
+inline constexpr std::uint32_t kGyroLsbPer10Dps[4] = {
+    detail::times(kGyroLsbPerDps[0], 10.0), detail::times(kGyroLsbPerDps[1], 10.0),
+    detail::times(kGyroLsbPerDps[2], 10.0), detail::times(kGyroLsbPerDps[3], 10.0)};
 /// LSB per g by AFS_SEL.
-inline constexpr std::uint32_t kAccelLsbPerGInt[4] = {16384, 8192, 4096, 2048};
+inline constexpr std::uint32_t kAccelLsbPerGInt[4] = {
+    detail::times(kAccelLsbPerG[0], 1.0), detail::times(kAccelLsbPerG[1], 1.0),
+    detail::times(kAccelLsbPerG[2], 1.0), detail::times(kAccelLsbPerG[3], 1.0)};
+static_assert(kGyroLsbPer10Dps[2] == 328 && kAccelLsbPerGInt[3] == 2048, "the table, exactly");
+
+/// a / b rounded half away from zero (b > 0).
+constexpr std::int64_t round_div(std::int64_t a, std::int64_t b) {
+    return (a + (a < 0 ? -b / 2 : b / 2)) / b;
+}
+constexpr std::int16_t saturate16(std::int64_t v) {
+    return static_cast<std::int16_t>(v > INT16_MAX ? INT16_MAX : (v < INT16_MIN ? INT16_MIN : v));
+}
+
+/// Gyro offset register units (+-1000 dps LSB: 32.8 per deg/s) that cancel a rate in rad/s:
+/// -round(rate * 180 / pi * 32.8), saturated.
+constexpr std::int16_t gyro_offset_units(fusion::fixed::Q24 rate_rad_s) {
+    // 2^24 * pi / 180 / 32.8 = 8927.37 Q7.24 LSB per unit, as 892737 / 100.
+    return saturate16(round_div(-std::int64_t{rate_rad_s.raw()} * 100, 892737));
+}
+
+/// Accelerometer offset register change (+-16 g LSB, 2048 per g) that cancels an offset in g,
+/// even so that bit 0 (the part's own) is left as it is: -2 * round(offset * 1024).
+constexpr std::int16_t accel_offset_delta(fusion::fixed::Q24 offset_g) {
+    return saturate16(-2 * round_div(offset_g.raw(), 16384));
+}
 
 /// Q7.24 of the mean of `n` raw values summing to `sum`: one 64-bit multiply and division.
 constexpr fusion::fixed::Q24 mean_q24(std::int32_t sum, std::uint32_t n, const Q24Scale& scale) {
@@ -118,13 +150,11 @@ class StillWindow {
     /// Gyro offset register units that cancel the mean rate of axis i: -round(mean * 32.8 LSB
     /// per deg/s), saturated to int16.
     [[nodiscard]] std::int16_t offset_units(unsigned i, GyroRange range) const {
-        const std::int64_t num = -static_cast<std::int64_t>(gsum_[i % 3U]) * 328;
+        const std::int64_t num = -static_cast<std::int64_t>(gsum_[i % 3U]) *
+                                 std::int64_t{kGyroLsbPer10Dps[2]}; // 328: +-1000 dps
         const std::int64_t den = static_cast<std::int64_t>(count_) *
                                  kGyroLsbPer10Dps[static_cast<std::uint8_t>(range) & 3U];
-        const std::int64_t half = num < 0 ? -den / 2 : den / 2;
-        const std::int64_t u = (num + half) / den;
-        return static_cast<std::int16_t>(u > INT16_MAX ? INT16_MAX
-                                                       : (u < INT16_MIN ? INT16_MIN : u));
+        return saturate16(round_div(num, den));
     }
 
   private:

@@ -182,50 +182,76 @@ template <class Bus, class Clock> class Mpu6050 {
     Status check_next() { return check(table_[check_index_++ % kRegisterTableSize]); }
 
     /// Gyro user offsets (XG/YG/ZG_OFFS_USR, +-1000 dps LSB). Kept and re-written after every
-    /// reset; written and read back now when the device is up.
+    /// reset; written and read back now when the device is up. When that fails the previous
+    /// offsets are kept (and written again at the next re-initialisation).
     Status set_gyro_offsets(const std::int16_t (&offsets)[3]) {
+        std::int16_t previous[3];
+        const bool had = have_offsets_;
         for (unsigned i = 0; i < 3; ++i) {
+            previous[i] = offsets_[i];
             offsets_[i] = offsets[i];
         }
         have_offsets_ = true;
         if (state_ != BringUpState::Ready) {
             return {};
         }
-        if (const Status s = write_offsets(); !s.ok()) {
-            return s;
+        Status s = write_offsets();
+        if (s.ok()) {
+            s = verify_offsets();
         }
-        return verify_offsets();
+        if (!s.ok()) {
+            for (unsigned i = 0; i < 3; ++i) {
+                offsets_[i] = previous[i];
+            }
+            have_offsets_ = had;
+        }
+        return s;
     }
-    /// Accelerometer offset registers: each axis moved by -delta[i] (+-16 g LSB, 2048 per g;
-    /// bit 0, which the part keeps for itself, preserved) from the value the part holds now (its
-    /// factory trim, or an earlier change). Kept and re-written after every reset like the gyro
-    /// offsets. The registers are the family's (0x06.. on the MPU-6050, 0x77.. on the 6500
-    /// class); a part of unknown family is refused (Unsupported) and nothing is written.
-    Status adjust_accel_offsets(const std::int16_t (&delta)[3]) {
-        if (state_ != BringUpState::Ready) {
-            return fail(ErrorCode::NotReady);
-        }
-        if (device_.family == Family::Unknown) {
-            return fail(ErrorCode::Unsupported, addr(Reg::WHO_AM_I), device_.who_am_i);
+    /// The accelerometer offset registers (+-16 g LSB, 2048 per g, bit 0 the part's own): at
+    /// 0x06/0x08/0x0A on the MPU-6050, 0x77/0x7A/0x7D on the 6500 class. The part loads its
+    /// factory values into them at every reset; the driver does not keep or rewrite them (the
+    /// caller does: firmware/app/calibration_control.hpp). A part of unknown family is refused
+    /// (Unsupported), a device not up is NotReady.
+    Status read_accel_offsets(std::int16_t (&out)[3]) {
+        if (const Status s = accel_offsets_known(); !s.ok()) {
+            return s;
         }
         for (unsigned i = 0; i < 3; ++i) {
             std::uint8_t b[2];
             if (const Status s = io_.read(accel_offset_reg(i), b, 2); !s.ok()) {
                 return s;
             }
-            const std::int16_t now = be16(b[0], b[1]);
-            const std::int32_t moved = std::int32_t{now} - delta[i];
-            const std::int32_t clamped = moved > 32766 ? 32766 : (moved < -32768 ? -32768 : moved);
-            accel_trim_[i] = static_cast<std::int16_t>((clamped & ~1) | (now & 1));
+            out[i] = be16(b[0], b[1]);
         }
-        have_accel_trim_ = true;
-        if (const Status s = write_offsets(); !s.ok()) {
+        return {};
+    }
+    /// Writes the three registers and reads them back (ConfigMismatch names the first that
+    /// differs).
+    Status write_accel_offsets(const std::int16_t (&values)[3]) {
+        if (const Status s = accel_offsets_known(); !s.ok()) {
             return s;
         }
-        return verify_offsets();
+        for (unsigned i = 0; i < 3; ++i) {
+            const auto u = static_cast<std::uint16_t>(values[i]);
+            const std::uint8_t b[2] = {static_cast<std::uint8_t>(u >> 8),
+                                       static_cast<std::uint8_t>(u & 0xFFu)};
+            if (const Status s = io_.write_burst(accel_offset_reg(i), b, 2); !s.ok()) {
+                return s;
+            }
+        }
+        std::int16_t back[3];
+        if (const Status s = read_accel_offsets(back); !s.ok()) {
+            return s;
+        }
+        for (unsigned i = 0; i < 3; ++i) {
+            if (back[i] != values[i]) {
+                ++health_.bad_registers;
+                return fail(ErrorCode::ConfigMismatch, addr(accel_offset_reg(i)),
+                            static_cast<std::uint8_t>(static_cast<std::uint16_t>(back[i]) >> 8));
+            }
+        }
+        return {};
     }
-    [[nodiscard]] bool has_accel_trim() const { return have_accel_trim_; }
-    [[nodiscard]] const std::int16_t (&accel_trim() const)[3] { return accel_trim_; }
     [[nodiscard]] bool has_gyro_offsets() const { return have_offsets_; }
     [[nodiscard]] const std::int16_t (&gyro_offsets() const)[3] { return offsets_; }
 
@@ -350,64 +376,39 @@ template <class Bus, class Clock> class Mpu6050 {
                                   Reg::ZA_OFFSET_H_6500};
         return device_.family == Family::Mpu6500 ? k6500[i % 3U] : k6050[i % 3U];
     }
-
-    /// The kept offsets into the part: the gyro's (one burst) and the accelerometer's (one
-    /// write per axis: the 6500 class has gaps between them).
-    Status write_offsets() {
-        if (have_offsets_) {
-            std::uint8_t bytes[6];
-            for (std::size_t i = 0; i < 3; ++i) {
-                put_be16(bytes + 2 * i, offsets_[i]);
-            }
-            if (const Status s = io_.write_burst(Reg::XG_OFFS_USRH, bytes, 6); !s.ok()) {
-                return s;
-            }
+    Status accel_offsets_known() {
+        if (state_ != BringUpState::Ready) {
+            return fail(ErrorCode::NotReady);
         }
-        if (have_accel_trim_) {
-            for (unsigned i = 0; i < 3; ++i) {
-                std::uint8_t bytes[2];
-                put_be16(bytes, accel_trim_[i]);
-                if (const Status s = io_.write_burst(accel_offset_reg(i), bytes, 2); !s.ok()) {
-                    return s;
-                }
-            }
+        if (device_.family == Family::Unknown) {
+            return fail(ErrorCode::Unsupported, addr(Reg::WHO_AM_I), device_.who_am_i);
         }
         return {};
+    }
+
+    Status write_offsets() {
+        std::uint8_t bytes[6];
+        for (std::size_t i = 0; i < 3; ++i) {
+            const auto u = static_cast<std::uint16_t>(offsets_[i]);
+            bytes[2 * i] = static_cast<std::uint8_t>(u >> 8);
+            bytes[2 * i + 1] = static_cast<std::uint8_t>(u & 0xFFu);
+        }
+        return io_.write_burst(Reg::XG_OFFS_USRH, bytes, 6);
     }
     Status verify_offsets() {
-        if (have_offsets_) {
-            std::uint8_t bytes[6];
-            if (const Status s = io_.read(Reg::XG_OFFS_USRH, bytes, 6); !s.ok()) {
-                return s;
-            }
-            for (std::size_t i = 0; i < 3; ++i) {
-                if (be16(bytes[2 * i], bytes[2 * i + 1]) != offsets_[i]) {
-                    return mismatch(static_cast<std::uint8_t>(addr(Reg::XG_OFFS_USRH) + 2 * i),
-                                    bytes[2 * i]);
-                }
-            }
+        std::uint8_t bytes[6];
+        if (const Status s = io_.read(Reg::XG_OFFS_USRH, bytes, 6); !s.ok()) {
+            return s;
         }
-        if (have_accel_trim_) {
-            for (unsigned i = 0; i < 3; ++i) {
-                std::uint8_t bytes[2];
-                if (const Status s = io_.read(accel_offset_reg(i), bytes, 2); !s.ok()) {
-                    return s;
-                }
-                if (be16(bytes[0], bytes[1]) != accel_trim_[i]) {
-                    return mismatch(addr(accel_offset_reg(i)), bytes[0]);
-                }
+        for (std::size_t i = 0; i < 3; ++i) {
+            if (be16(bytes[2 * i], bytes[2 * i + 1]) != offsets_[i]) {
+                ++health_.bad_registers;
+                return fail(ErrorCode::ConfigMismatch,
+                            static_cast<std::uint8_t>(addr(Reg::XG_OFFS_USRH) + 2 * i),
+                            bytes[2 * i]);
             }
         }
         return {};
-    }
-    Status mismatch(std::uint8_t reg, std::uint8_t value) {
-        ++health_.bad_registers;
-        return fail(ErrorCode::ConfigMismatch, reg, value);
-    }
-    static void put_be16(std::uint8_t* b, std::int16_t v) {
-        const auto u = static_cast<std::uint16_t>(v);
-        b[0] = static_cast<std::uint8_t>(u >> 8);
-        b[1] = static_cast<std::uint8_t>(u & 0xFFu);
     }
 
     BringUpStep pending(BringUpState next, std::uint32_t wait_us) {
@@ -435,8 +436,6 @@ template <class Bus, class Clock> class Mpu6050 {
     std::uint16_t reads_since_check_ = 0;
     std::int16_t offsets_[3] = {0, 0, 0};
     bool have_offsets_ = false;
-    std::int16_t accel_trim_[3] = {0, 0, 0};
-    bool have_accel_trim_ = false;
 };
 
 } // namespace mpu6050

@@ -65,8 +65,7 @@ template <class Bus, class Clock> BringUpStep Mpu6050<Bus, Clock>::step() {
             return pending(BringUpState::Configure, wait);
         }
         index_ = 0;
-        return pending(
-            have_offsets_ || have_accel_trim_ ? BringUpState::Offsets : BringUpState::Fifo, 0);
+        return pending(have_offsets_ ? BringUpState::Offsets : BringUpState::Fifo, 0);
     }
     case BringUpState::Offsets:
         if (const Status s = write_offsets(); !s.ok()) {
@@ -106,9 +105,8 @@ template <class Bus, class Clock> BringUpStep Mpu6050<Bus, Clock>::step() {
         if (++index_ < kRegisterTableSize) {
             return pending(BringUpState::Verify, 0);
         }
-        const bool offsets = have_offsets_ || have_accel_trim_;
-        return pending(offsets ? BringUpState::VerifyOffsets : BringUpState::Discard,
-                       offsets ? 0 : sample_period_us());
+        return pending(have_offsets_ ? BringUpState::VerifyOffsets : BringUpState::Discard,
+                       have_offsets_ ? 0 : sample_period_us());
     }
     case BringUpState::VerifyOffsets:
         if (const Status s = verify_offsets(); !s.ok()) {

@@ -112,8 +112,8 @@ template <class T> struct CalibrationModel {
         return m;
     }
 
-    /// The record's integers in T (for float one multiply by 2^-24 each: no rounding on the
-    /// way, as 2^24 * float is exact).
+    /// The record's integers in T: Q24 as they are; float by one conversion and a multiply by
+    /// 2^-24 (exact), so a value rounds to float's 24-bit mantissa only (1 in 2^24 of a gain).
     [[nodiscard]] static constexpr CalibrationModel from_q24(const CalibrationQ24& c) {
         CalibrationModel m;
         m.identity = c.is_identity();

@@ -1,16 +1,19 @@
 #pragma once
 // The board's calibration workflow behind the `cal` commands (docs/calibration.md, "On the
 // board"): the calibration in use (drivers/mpu6050/sensor_calibration.hpp, applied by the sample
-// loop before the filter), where it came from, the six-position session, and the record in the
-// board's flash region (calibration_record.hpp).
+// loop before the filter), where it came from, what was moved into the sensor's own offset
+// registers, the six-position session, and the record in the board's flash region
+// (calibration_record.hpp).
 //   cal [N]     gyro bias at rest (N samples) into the calibration in use; in an image without a
 //               calibration model (the QEMU replay image) into the sensor's offset registers
 //   cal six     start the six-position session; `cal stop` ends it
 //   cal show    the calibration in use and its source
 //   cal save    the record written to flash;  cal erase  the record erased (and none in use)
 //   cal chip    the offsets moved into the sensor's own offset registers
-//   cal KEY V   one value set (Q7.24; `imu-sim calibrate --board` prints the lines for a
+//   cal KEY V   one value set (Q7.24; `imu-sim calibrate --commands` writes the lines for a
 //               calibration computed on the host, cross-axis terms and gyro gain included)
+// Replies that end a command start with "ok:" or "error:" and come last (imu-sim send waits for
+// them); the lines of `cal show` and the six-position progress come before or in between.
 // `Flash` is a flash region (hal/flash.hpp) or NoFlash (no storage in the image).
 #include <cstdint>
 #include <type_traits>
@@ -41,6 +44,14 @@ template <class Loop, class Output, class Flash> class CalibrationControl {
         mpu6050::SixPosition six{};
         bool six_active = false;
         bool loaded = false;
+        /// The accelerometer offset registers' change from the factory trim (cal chip), and the
+        /// factory trim read after the bring-up it was read in (the part reloads it at every
+        /// reset, so the change is written again after each: on_sample()).
+        std::int16_t accel_delta[3] = {0, 0, 0};
+        std::int16_t factory[3] = {0, 0, 0};
+        bool have_factory = false;
+        std::uint32_t factory_reinits = 0;
+        std::uint32_t applied_reinits = 0;
     };
     struct NoState {};
 
@@ -58,7 +69,8 @@ template <class Loop, class Output, class Flash> class CalibrationControl {
     }
 
     /// At the first bring-up: the stored record, if it is valid and was measured on this sensor
-    /// at these ranges; otherwise the reason, and nothing applied.
+    /// at these ranges (with what it put into the sensor's registers); otherwise the reason, and
+    /// nothing applied.
     void load() {
         if constexpr (kStorage && kModel) {
             if (flash_ == nullptr || state_.loaded) {
@@ -68,12 +80,25 @@ template <class Loop, class Output, class Flash> class CalibrationControl {
             const auto& cfg = loop_.sensor().config();
             const auto r = matching_record(load_record(*flash_), loop_.sensor().device().who_am_i,
                                            cfg.gyro_range, cfg.accel_range);
-            if (r.ok()) {
-                use(r.value().values, CalibrationSource::Flash);
-                output_.message("calibration loaded from flash", "");
-            } else {
+            if (!r.ok()) {
                 output_.message("calibration not applied: ", to_string(r.error()));
+                return;
             }
+            use(r.value().values, CalibrationSource::Flash);
+            const CalibrationRecord& rec = r.value();
+            if (any(rec.chip_gyro) || any(rec.chip_accel_delta)) {
+                if (const auto s = loop_.sensor().set_gyro_offsets(rec.chip_gyro); !s.ok()) {
+                    (void)refuse_chip("calibration loaded; gyro registers not written: ",
+                                      s.error().code);
+                    return;
+                }
+                if (const auto s = apply_accel_delta(rec.chip_accel_delta); !s.ok()) {
+                    (void)refuse_chip("calibration loaded; accel registers not written: ",
+                                      s.error().code);
+                    return;
+                }
+            }
+            output_.message("calibration loaded from flash", "");
         }
     }
 
@@ -107,8 +132,8 @@ template <class Loop, class Output, class Flash> class CalibrationControl {
         }
         if (ok) {
             loop_.filters().reset();
-            loop_.restart();
         }
+        loop_.restart(); // the measurement held the loop, refused or not
         return ok;
     }
 
@@ -119,11 +144,11 @@ template <class Loop, class Output, class Flash> class CalibrationControl {
             state_.six = mpu6050::SixPosition{
                 static_cast<std::uint16_t>(per_second > 2000U ? 2000U : per_second)};
             state_.six_active = true;
-            output_.message("six-position: hold each face still for 2 s; missing:",
+            output_.message("ok: six-position: hold each face still for 2 s; missing:",
                             missing_text().text);
             return true;
         }
-        return unavailable();
+        return unavailable("six-position needs a calibration model (not in this image)");
     }
 
     /// `cal stop`.
@@ -139,9 +164,14 @@ template <class Loop, class Output, class Flash> class CalibrationControl {
         return false;
     }
 
-    /// A sample of the loop (board axes): the six-position session's input.
+    /// A sample of the loop (board axes): the six-position session's input, and the moment to
+    /// write the accelerometer offset registers again after the sensor was reset.
     void on_sample(const mpu6050::Sample& s) {
         if constexpr (kModel) {
+            if (any(state_.accel_delta) &&
+                loop_.sensor().health().reinits != state_.applied_reinits) {
+                rewrite_accel_delta();
+            }
             if (!state_.six_active) {
                 return;
             }
@@ -165,15 +195,149 @@ template <class Loop, class Output, class Flash> class CalibrationControl {
         }
     }
 
+    /// `cal show`: every value as the `cal KEY VALUE` line that sets it (so a board's
+    /// calibration can be copied back or to another board), what is in the sensor's registers,
+    /// then the summary: the reply, last.
+    bool show() {
+        if constexpr (kModel) {
+            constexpr const char* kSources[4] = {"none", "flash", "measured", "set"};
+            for (std::size_t k = 0; k < kCalibrationValues; ++k) {
+                Reply r;
+                r << "cal " << value_key(k).text << " " << Signed{value_at(state_.values, k)};
+                output_.reply(r);
+            }
+            Reply chip;
+            chip << "sensor registers: gyro";
+            for (const std::int16_t v : loop_.sensor().gyro_offsets()) {
+                chip << " " << Signed{v};
+            }
+            chip << " accel change";
+            for (const std::int16_t v : state_.accel_delta) {
+                chip << " " << Signed{v};
+            }
+            output_.reply(chip);
+            const auto& cfg = loop_.sensor().config();
+            char hex[5];
+            hex[protocol::format_hex(hex, loop_.sensor().device().who_am_i, 2)] = '\0';
+            output_.reply(
+                Reply{} << "ok: cal in use " << kSources[static_cast<unsigned>(state_.source)]
+                        << ", sensor " << hex << ", +-"
+                        << std::uint32_t(mpu6050::gyro_full_scale_dps(cfg.gyro_range)) << " dps, +-"
+                        << std::uint32_t(mpu6050::accel_full_scale_g(cfg.accel_range)) << " g"
+                        << (state_.six_active ? ", six-position running" : ""));
+            return true;
+        }
+        return unavailable("no calibration model in this image");
+    }
+
+    /// `cal save`: the calibration in use and the sensor registers' part, with the sensor it
+    /// was measured on (so the sensor must be up).
+    bool save() {
+        if constexpr (kStorage && kModel) {
+            if (flash_ != nullptr) {
+                if (!loop_.sensor().ready()) {
+                    return unavailable("sensor not ready: nothing saved");
+                }
+                CalibrationRecord r;
+                r.who_am_i = loop_.sensor().device().who_am_i;
+                r.gyro_range = loop_.sensor().config().gyro_range;
+                r.accel_range = loop_.sensor().config().accel_range;
+                r.values = state_.values;
+                for (unsigned i = 0; i < 3U; ++i) {
+                    r.chip_gyro[i] = loop_.sensor().gyro_offsets()[i];
+                    r.chip_accel_delta[i] = state_.accel_delta[i];
+                }
+                if (state_.source == CalibrationSource::None && !any(r.chip_gyro) &&
+                    !any(r.chip_accel_delta)) {
+                    return unavailable("nothing to save");
+                }
+                const hal::FlashStatus s = save_record(*flash_, r);
+                loop_.restart(); // the erase stalled the core: the next dt is the nominal one
+                return report_flash(s, "ok: calibration saved");
+            }
+        }
+        return unavailable("no calibration storage in this image");
+    }
+
+    /// `cal erase`: the record erased, then none in use (the sensor's registers back to their
+    /// factory values too).
+    bool erase() {
+        if constexpr (kStorage && kModel) {
+            if (flash_ != nullptr) {
+                const hal::FlashStatus s = flash_->erase();
+                loop_.restart();
+                if (!s.ok()) {
+                    return report_flash(s, "");
+                }
+                use(mpu6050::CalibrationQ24{}, CalibrationSource::None);
+                loop_.filters().reset();
+                if (!clear_chip()) {
+                    return false;
+                }
+                output_.message("ok: calibration erased, none in use", "");
+                return true;
+            }
+        }
+        return unavailable("no calibration storage in this image");
+    }
+
+    /// `cal chip`: the offsets of the calibration in use into the sensor's own offset
+    /// registers (the gyro's, at the same addresses on both families, and the accelerometer's,
+    /// at its family's), and out of the calibration; the gains stay in it. The accelerometer
+    /// registers step by 0.98 mg (bit 0 is the part's), so up to 0.49 mg is left uncorrected.
+    /// What did not reach the registers stays in the calibration.
+    bool chip() {
+        if constexpr (kModel) {
+            auto& sensor = loop_.sensor();
+            if (!sensor.ready()) {
+                return unavailable("sensor not ready");
+            }
+            const mpu6050::AxisRemap& remap = sensor.config().remap;
+            const std::int16_t(&old)[3] = sensor.gyro_offsets();
+            std::int16_t gyro[3] = {old[0], old[1], old[2]};
+            std::int16_t accel[3] = {state_.accel_delta[0], state_.accel_delta[1],
+                                     state_.accel_delta[2]};
+            for (unsigned i = 0; i < 3U; ++i) {
+                // Board axis i is chip axis source[i], negated or not.
+                const unsigned c = remap.source[i] % 3U;
+                const auto chip_axis = [&remap, i](std::int32_t v) {
+                    return fusion::fixed::Q24::from_raw(remap.negate[i] ? -v : v);
+                };
+                gyro[c] = mpu6050::saturate16(
+                    old[c] + mpu6050::gyro_offset_units(chip_axis(state_.values.gyro_offset[i])));
+                accel[c] = mpu6050::saturate16(accel[c] + mpu6050::accel_offset_delta(chip_axis(
+                                                              state_.values.accel_offset[i])));
+            }
+            if (const auto s = sensor.set_gyro_offsets(gyro); !s.ok()) {
+                return refuse_chip("error: offset registers not written: ", s.error().code);
+            }
+            mpu6050::CalibrationQ24 c = state_.values;
+            for (std::int32_t& v : c.gyro_offset) {
+                v = 0;
+            }
+            use(c, state_.source);
+            if (const auto s = apply_accel_delta(accel); !s.ok()) {
+                loop_.restart();
+                return refuse_chip("error: accel registers not written (gyro's are): ",
+                                   s.error().code);
+            }
+            for (std::int32_t& v : c.accel_offset) {
+                v = 0;
+            }
+            use(c, state_.source);
+            loop_.filters().reset();
+            loop_.restart();
+            output_.message("ok: offsets in the sensor's registers", "");
+            return true;
+        }
+        return unavailable("no calibration model in this image");
+    }
+
     /// `cal KEY VALUE`: value `index` (record order) of the calibration in use.
     bool set(std::uint32_t index, const Decimal& value) {
         if constexpr (kModel) {
             mpu6050::CalibrationQ24 c = state_.values;
-            detail::for_each_value(c, [&](std::size_t k, std::int32_t& v) {
-                if (k == index) {
-                    v = value.mantissa;
-                }
-            });
+            value_at(c, index % kCalibrationValues) = value.mantissa;
             use(c, CalibrationSource::Set);
             loop_.restart();
             output_.message("ok: calibration value set", "");
@@ -181,110 +345,13 @@ template <class Loop, class Output, class Flash> class CalibrationControl {
         }
         (void)index;
         (void)value;
-        return unavailable();
-    }
-
-    /// `cal show`.
-    bool show() {
-        if constexpr (kModel) {
-            constexpr const char* kSources[4] = {"none", "flash", "measured", "set"};
-            const auto& cfg = loop_.sensor().config();
-            char hex[5];
-            hex[protocol::format_hex(hex, loop_.sensor().device().who_am_i, 2)] = '\0';
-            output_.reply(
-                Reply{} << "cal: in use " << kSources[static_cast<unsigned>(state_.source)]
-                        << ", sensor " << hex << ", +-"
-                        << std::uint32_t(mpu6050::gyro_full_scale_dps(cfg.gyro_range)) << " dps, +-"
-                        << std::uint32_t(mpu6050::accel_full_scale_g(cfg.accel_range)) << " g"
-                        << (state_.six_active ? ", six-position running" : ""));
-            report_accel();
-            report_gyro("cal: gyro offset mdps");
-            return true;
-        }
-        return unavailable();
-    }
-
-    /// `cal save`.
-    bool save() {
-        if constexpr (kStorage && kModel) {
-            if (flash_ != nullptr) {
-                CalibrationRecord r;
-                r.who_am_i = loop_.sensor().device().who_am_i;
-                r.gyro_range = loop_.sensor().config().gyro_range;
-                r.accel_range = loop_.sensor().config().accel_range;
-                r.values = state_.values;
-                const hal::FlashStatus s = save_record(*flash_, r);
-                loop_.restart(); // the erase stalled the core: the next dt is the nominal one
-                return report_flash(s, "ok: calibration saved");
-            }
-        }
-        return unavailable();
-    }
-
-    /// `cal erase`.
-    bool erase() {
-        if constexpr (kStorage && kModel) {
-            if (flash_ != nullptr) {
-                use(mpu6050::CalibrationQ24{}, CalibrationSource::None);
-                loop_.filters().reset();
-                loop_.restart();
-                return report_flash(flash_->erase(), "ok: calibration erased, none in use");
-            }
-        }
-        return unavailable();
-    }
-
-    /// `cal chip`: the offsets of the calibration in use into the sensor's own offset
-    /// registers (the gyro's, at the same addresses on both families, and the accelerometer's,
-    /// at its family's), and out of the calibration; the gains stay in it. The accelerometer
-    /// registers step by 0.98 mg, so up to 0.49 mg of its offset is left uncorrected.
-    bool chip() {
-        if constexpr (kModel) {
-            auto& sensor = loop_.sensor();
-            const mpu6050::AxisRemap& remap = sensor.config().remap;
-            const std::int16_t(&old)[3] = sensor.gyro_offsets();
-            std::int16_t gyro[3] = {old[0], old[1], old[2]};
-            std::int16_t accel[3] = {0, 0, 0};
-            for (unsigned i = 0; i < 3U; ++i) {
-                // Board axis i is chip axis source[i], negated or not.
-                const unsigned c = remap.source[i] % 3U;
-                const std::int64_t w = remap.negate[i] ? -std::int64_t{state_.values.gyro_offset[i]}
-                                                       : std::int64_t{state_.values.gyro_offset[i]};
-                const std::int64_t a = remap.negate[i]
-                                           ? -std::int64_t{state_.values.accel_offset[i]}
-                                           : std::int64_t{state_.values.accel_offset[i]};
-                // rad/s Q7.24 -> gyro register units: -rate * 32.8 LSB per deg/s, i.e.
-                // -raw / 8927.6; g Q7.24 -> +-16 g LSB: raw * 2048 / 2^24 = raw / 8192.
-                gyro[c] = saturate16(old[c] + round_div(-w * 10, 89276));
-                accel[c] = saturate16(round_div(a, 8192));
-            }
-            if (const auto s = sensor.adjust_accel_offsets(accel); !s.ok()) {
-                output_.message("error: offset registers not written: ",
-                                mpu6050::to_string(s.error().code));
-                return false;
-            }
-            if (const auto s = sensor.set_gyro_offsets(gyro); !s.ok()) {
-                output_.message("error: offset registers not written: ",
-                                mpu6050::to_string(s.error().code));
-                return false;
-            }
-            mpu6050::CalibrationQ24 c = state_.values;
-            for (unsigned i = 0; i < 3U; ++i) {
-                c.gyro_offset[i] = 0;
-                c.accel_offset[i] = 0;
-            }
-            use(c, state_.source);
-            loop_.filters().reset();
-            loop_.restart();
-            output_.message("ok: offsets in the sensor's registers, gains in the calibration", "");
-            return true;
-        }
-        return unavailable();
+        return unavailable("no calibration model in this image");
     }
 
     [[nodiscard]] CalibrationSource source() const { return state_.source; }
     [[nodiscard]] const mpu6050::CalibrationQ24& values() const { return state_.values; }
     [[nodiscard]] bool six_running() const { return state_.six_active; }
+    [[nodiscard]] const std::int16_t (&accel_delta() const)[3] { return state_.accel_delta; }
 
   private:
     void use(const mpu6050::CalibrationQ24& c, CalibrationSource source) {
@@ -295,9 +362,82 @@ template <class Loop, class Output, class Flash> class CalibrationControl {
         }
     }
 
-    bool unavailable() {
-        output_.message("error: ", kStorage || kModel ? "calibration storage not in this build"
-                                                      : "calibration not in this build");
+    static bool any(const std::int16_t (&v)[3]) { return v[0] != 0 || v[1] != 0 || v[2] != 0; }
+
+    /// The accelerometer registers at factory trim + delta (bit 0 kept: delta is even), the
+    /// factory trim read once per bring-up of the sensor.
+    mpu6050::Status apply_accel_delta(const std::int16_t (&delta)[3]) {
+        auto& sensor = loop_.sensor();
+        const std::uint32_t reinits = sensor.health().reinits;
+        if (!state_.have_factory || state_.factory_reinits != reinits) {
+            if (!any(delta) && !any(state_.accel_delta)) {
+                return {}; // nothing in the registers and nothing to put there
+            }
+            if (const auto s = sensor.read_accel_offsets(state_.factory); !s.ok()) {
+                return s;
+            }
+            state_.have_factory = true;
+            state_.factory_reinits = reinits;
+        }
+        std::int16_t values[3];
+        for (unsigned i = 0; i < 3U; ++i) {
+            const std::int16_t f = state_.factory[i];
+            values[i] = static_cast<std::int16_t>(
+                (mpu6050::saturate16(std::int32_t{f} + delta[i]) & ~1) | (f & 1));
+        }
+        if (const auto s = sensor.write_accel_offsets(values); !s.ok()) {
+            return s;
+        }
+        for (unsigned i = 0; i < 3U; ++i) {
+            state_.accel_delta[i] = delta[i];
+        }
+        state_.applied_reinits = reinits;
+        return {};
+    }
+
+    /// After a reset of the sensor (its factory trim is back): the change written again, or,
+    /// when that fails, taken back into the calibration, so that the samples stay corrected.
+    void rewrite_accel_delta() {
+        const std::int16_t delta[3] = {state_.accel_delta[0], state_.accel_delta[1],
+                                       state_.accel_delta[2]};
+        if (apply_accel_delta(delta).ok()) {
+            return;
+        }
+        mpu6050::CalibrationQ24 c = state_.values;
+        const mpu6050::AxisRemap& remap = loop_.sensor().config().remap;
+        for (unsigned i = 0; i < 3U; ++i) {
+            // -delta / 2048 g in Q7.24 is -delta * 8192, in chip axis source[i].
+            const std::int32_t g = -std::int32_t{delta[remap.source[i] % 3U]} * 8192;
+            c.accel_offset[i] += remap.negate[i] ? -g : g;
+            state_.accel_delta[i] = 0;
+        }
+        use(c, state_.source);
+        output_.message("error: accel registers not rewritten after a reset: ",
+                        "corrected in software instead");
+    }
+
+    /// The sensor's offset registers back to none (gyro 0, accelerometer factory trim).
+    bool clear_chip() {
+        auto& sensor = loop_.sensor();
+        const std::int16_t zero[3] = {0, 0, 0};
+        if (sensor.has_gyro_offsets() || any(state_.accel_delta)) {
+            if (const auto s = sensor.set_gyro_offsets(zero); !s.ok()) {
+                return refuse_chip("error: registers not cleared: ", s.error().code);
+            }
+            if (const auto s = apply_accel_delta(zero); !s.ok()) {
+                return refuse_chip("error: registers not cleared: ", s.error().code);
+            }
+        }
+        return true;
+    }
+
+    bool refuse_chip(const char* what, mpu6050::ErrorCode code) {
+        output_.message(what, mpu6050::to_string(code));
+        return false;
+    }
+
+    bool unavailable(const char* why) {
+        output_.message("error: ", why);
         return false;
     }
 
@@ -332,20 +472,31 @@ template <class Loop, class Output, class Flash> class CalibrationControl {
         return r;
     }
 
-    static std::int64_t round_div(std::int64_t num, std::int64_t den) {
-        return (num + (num < 0 ? -den / 2 : den / 2)) / den;
-    }
-    static std::int16_t saturate16(std::int64_t v) {
-        return static_cast<std::int16_t>(v > INT16_MAX ? INT16_MAX
-                                                       : (v < INT16_MIN ? INT16_MIN : v));
-    }
-
     /// Micro-units of a Q7.24 value (1e6 / 2^24 = 15625 / 262144).
     static std::int32_t micro(std::int32_t q24) {
-        const std::int64_t p = static_cast<std::int64_t>(q24) * 15625;
-        return static_cast<std::int32_t>((p + (p < 0 ? -131072 : 131072)) / 262144);
+        return static_cast<std::int32_t>(
+            mpu6050::round_div(static_cast<std::int64_t>(q24) * 15625, 262144));
     }
 
+    /// The key of value k in the record's order: ao0..ao2, ag00..ag22, go0..go2, gg00..gg22.
+    static Reply value_key(std::size_t k) {
+        Reply r;
+        const bool gyro = k >= 12U;
+        const std::size_t i = gyro ? k - 12U : k;
+        const char part[2] = {gyro ? 'g' : 'a', '\0'};
+        r << part;
+        if (i < 3U) {
+            r << "o" << static_cast<std::uint32_t>(i);
+        } else {
+            r << "g" << static_cast<std::uint32_t>((i - 3U) / 3U)
+              << static_cast<std::uint32_t>((i - 3U) % 3U);
+        }
+        r.text[r.n] = '\0';
+        return r;
+    }
+
+    /// The accelerometer part of a six-position result: offset (µg) and gain (ppm, the
+    /// diagonal: all a six-position result has).
     void report_accel() {
         Reply r;
         r << "cal: accel offset ug";
@@ -353,10 +504,8 @@ template <class Loop, class Output, class Flash> class CalibrationControl {
             r << " " << Signed{micro(v)};
         }
         r << " gain ppm";
-        for (const auto& row : state_.values.accel_gain) {
-            for (const std::int32_t v : row) {
-                r << " " << Signed{micro(v)};
-            }
+        for (unsigned i = 0; i < 3U; ++i) {
+            r << " " << Signed{micro(state_.values.accel_gain[i][i])};
         }
         output_.reply(r);
     }
@@ -366,8 +515,9 @@ template <class Loop, class Output, class Flash> class CalibrationControl {
         r << head;
         for (const std::int32_t v : state_.values.gyro_offset) {
             // mdps = rad/s * 180000 / pi: Q7.24 * 57295.78 / 2^24
-            const std::int64_t p = static_cast<std::int64_t>(v) * 57296;
-            r << " " << Signed{static_cast<std::int32_t>((p + 8388608) >> 24)}; // round half up
+            r << " "
+              << Signed{static_cast<std::int32_t>(
+                     mpu6050::round_div(static_cast<std::int64_t>(v) * 57296, 16777216))};
         }
         output_.reply(r);
     }

@@ -1,14 +1,16 @@
 #pragma once
 // The calibration record a board keeps in its reserved flash region (hal/flash.hpp), and the
-// order it is written in. Little-endian, 112 bytes:
+// order it is written in. Little-endian, 124 bytes:
 //    0  u32  magic "MCAL"            written last: the commit mark
-//    4  u16  version (1)             6  u16  record length (112)
+//    4  u16  version (1)             6  u16  record length (124)
 //    8  u8   WHO_AM_I it was measured on
 //    9  u8   GYRO_CONFIG.FS_SEL      10  u8  ACCEL_CONFIG.AFS_SEL      11  u8  0
 //   12  i32 x 24  the values (mpu6050::CalibrationQ24: accel offset, accel gain row-major,
 //                 gyro offset, gyro gain row-major; Q7.24, g and rad/s, board axes)
-//  108  u16  CRC-16/CCITT-FALSE of bytes 4..107          110  u16  0
-// Saving erases the region, programs bytes 4..111, then the magic. A power loss after the erase
+//  108  i16 x 3   the gyro offset registers (XG/YG/ZG_OFFS_USR; 0 when not used)
+//  114  i16 x 3   the change of the accelerometer offset registers from the factory trim
+//  120  u16  CRC-16/CCITT-FALSE of bytes 4..119               122  u16  0
+// Saving erases the region, programs bytes 4..123, then the magic. A power loss after the erase
 // leaves an erased region ("no record"); one before the magic is complete leaves a body without
 // its mark ("incomplete": ignored). Loading never writes.
 #include <cstddef>
@@ -23,8 +25,9 @@ namespace app {
 
 inline constexpr std::uint32_t kRecordMagic = 0x4C41434DU; // "MCAL" in memory order
 inline constexpr std::uint16_t kRecordVersion = 1;
-inline constexpr std::size_t kRecordBytes = 112;
-inline constexpr std::size_t kRecordCrcOffset = 108;
+inline constexpr std::size_t kRecordBytes = 124;
+inline constexpr std::size_t kRecordChipOffset = 108;
+inline constexpr std::size_t kRecordCrcOffset = 120;
 
 /// What a board stores: the calibration and what it was measured with.
 struct CalibrationRecord {
@@ -32,6 +35,10 @@ struct CalibrationRecord {
     mpu6050::GyroRange gyro_range = mpu6050::GyroRange::Dps250;
     mpu6050::AccelRange accel_range = mpu6050::AccelRange::G2;
     mpu6050::CalibrationQ24 values{};
+    /// What is in the sensor's own offset registers (`cal chip`): the gyro's values and the
+    /// accelerometer's change from its factory trim (+-16 g LSB, even).
+    std::int16_t chip_gyro[3] = {0, 0, 0};
+    std::int16_t chip_accel_delta[3] = {0, 0, 0};
 };
 
 /// Why a stored record is not used.
@@ -74,27 +81,25 @@ constexpr std::uint32_t get_u32(const std::uint8_t* b) {
     return get_u16(b) | get_u16(b + 2) << 16U;
 }
 
-/// The 24 values in record order, as pointers into a CalibrationQ24 (one walk for both ways).
-template <class C, class F> constexpr void for_each_value(C& c, F&& f) {
-    std::size_t k = 0;
-    for (auto& v : c.accel_offset) {
-        f(k++, v);
-    }
-    for (auto& row : c.accel_gain) {
-        for (auto& v : row) {
-            f(k++, v);
-        }
-    }
-    for (auto& v : c.gyro_offset) {
-        f(k++, v);
-    }
-    for (auto& row : c.gyro_gain) {
-        for (auto& v : row) {
-            f(k++, v);
-        }
-    }
-}
 } // namespace detail
+
+/// The number of values in a calibration, and value k of it in the record's order: accel
+/// offset (0..2), accel gain row-major (3..11), gyro offset (12..14), gyro gain (15..23).
+inline constexpr std::size_t kCalibrationValues = 24;
+constexpr std::int32_t& value_at(mpu6050::CalibrationQ24& c, std::size_t k) {
+    const bool gyro = k >= 12U;
+    const std::size_t i = gyro ? k - 12U : k;
+    std::int32_t(&offset)[3] = gyro ? c.gyro_offset : c.accel_offset;
+    std::int32_t(&gain)[3][3] = gyro ? c.gyro_gain : c.accel_gain;
+    return i < 3U ? offset[i] : gain[((i - 3U) / 3U) % 3U][(i - 3U) % 3U];
+}
+constexpr std::int32_t value_at(const mpu6050::CalibrationQ24& c, std::size_t k) {
+    const bool gyro = k >= 12U;
+    const std::size_t i = gyro ? k - 12U : k;
+    const std::int32_t(&offset)[3] = gyro ? c.gyro_offset : c.accel_offset;
+    const std::int32_t(&gain)[3][3] = gyro ? c.gyro_gain : c.accel_gain;
+    return i < 3U ? offset[i] : gain[((i - 3U) / 3U) % 3U][(i - 3U) % 3U];
+}
 
 /// The record's bytes (kRecordBytes), commit mark included.
 constexpr void encode_record(const CalibrationRecord& r, std::uint8_t (&out)[kRecordBytes]) {
@@ -107,9 +112,15 @@ constexpr void encode_record(const CalibrationRecord& r, std::uint8_t (&out)[kRe
     out[8] = r.who_am_i;
     out[9] = static_cast<std::uint8_t>(r.gyro_range);
     out[10] = static_cast<std::uint8_t>(r.accel_range);
-    detail::for_each_value(r.values, [&out](std::size_t k, const std::int32_t& v) {
-        detail::put_u32(out + 12 + 4 * k, static_cast<std::uint32_t>(v));
-    });
+    for (std::size_t k = 0; k < kCalibrationValues; ++k) {
+        detail::put_u32(out + 12 + 4 * k, static_cast<std::uint32_t>(value_at(r.values, k)));
+    }
+    for (std::size_t i = 0; i < 3; ++i) {
+        detail::put_u16(out + kRecordChipOffset + 2 * i,
+                        static_cast<std::uint16_t>(r.chip_gyro[i]));
+        detail::put_u16(out + kRecordChipOffset + 6 + 2 * i,
+                        static_cast<std::uint16_t>(r.chip_accel_delta[i]));
+    }
     detail::put_u16(out + kRecordCrcOffset,
                     protocol::crc16_ccitt_false(out + 4, kRecordCrcOffset - 4));
 }
@@ -137,16 +148,23 @@ constexpr hal::Result<CalibrationRecord, RecordError> decode_record(const std::u
         protocol::crc16_ccitt_false(bytes + 4, kRecordCrcOffset - 4)) {
         return hal::Err{RecordError::Crc};
     }
-    if (bytes[9] > 3U || bytes[10] > 3U) {
-        return hal::Err{RecordError::NotARecord}; // a valid CRC over impossible fields
+    if (bytes[9] > 3U || bytes[10] > 3U || bytes[11] != 0U ||
+        detail::get_u16(bytes + kRecordCrcOffset + 2) != 0U) {
+        return hal::Err{RecordError::NotARecord}; // impossible or reserved fields set
     }
     CalibrationRecord r;
     r.who_am_i = bytes[8];
     r.gyro_range = static_cast<mpu6050::GyroRange>(bytes[9]);
     r.accel_range = static_cast<mpu6050::AccelRange>(bytes[10]);
-    detail::for_each_value(r.values, [bytes](std::size_t k, std::int32_t& v) {
-        v = static_cast<std::int32_t>(detail::get_u32(bytes + 12 + 4 * k));
-    });
+    for (std::size_t k = 0; k < kCalibrationValues; ++k) {
+        value_at(r.values, k) = static_cast<std::int32_t>(detail::get_u32(bytes + 12 + 4 * k));
+    }
+    for (std::size_t i = 0; i < 3; ++i) {
+        r.chip_gyro[i] =
+            static_cast<std::int16_t>(detail::get_u16(bytes + kRecordChipOffset + 2 * i));
+        r.chip_accel_delta[i] =
+            static_cast<std::int16_t>(detail::get_u16(bytes + kRecordChipOffset + 6 + 2 * i));
+    }
     return r;
 }
 

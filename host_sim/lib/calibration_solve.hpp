@@ -80,7 +80,9 @@ std::vector<Pose> detect_poses(const Capture& capture, const DetectOptions& opti
 /// Board: the board's own computation (`cal six` and `cal` of docs/calibration.md, "On the
 /// board"), run on the capture's register values with the firmware's code: one-second windows,
 /// the integer stillness check, per-axis offset and scale, the gyro bias of the first still
-/// window; what `cal save` would store, to the bit.
+/// window. The board's windows start when `cal six` is typed and its `cal` is one measurement
+/// taken when it is typed, so on the board the same capture gives these values only for the
+/// same window alignment.
 enum class Method { SixPosition, Fit, Board };
 
 constexpr const char* method_name(Method m) {

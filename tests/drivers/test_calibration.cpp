@@ -242,4 +242,57 @@ TEST(StillWindow, ThresholdsAreTheDocumentedOnes) {
         << "an empty window is not still";
 }
 
+TEST(AccelOffsetRegisters, AreTheFamilysAndReadBack) {
+    // MPU-6050: 0x06/0x08/0x0A; 6500 class: 0x77/0x7A/0x7D (MPU-6500 register map 4.30-4.32).
+    for (const std::uint8_t who : {std::uint8_t{0x68}, std::uint8_t{0x70}}) {
+        mpu6050::sim::ModelOptions o = at_driver_scale();
+        o.who_am_i = who;
+        mpu6050::Config config;
+        config.accept = mpu6050::AcceptSet::all_known();
+        Rig rig{config, o};
+        std::int16_t now[3];
+        EXPECT_EQ(rig.driver.read_accel_offsets(now).error().code, ErrorCode::NotReady);
+        ASSERT_TRUE(rig.driver.init().ok());
+        ASSERT_TRUE(rig.driver.read_accel_offsets(now).ok());
+        EXPECT_EQ(now[0], 0x1001) << "the model's factory trim";
+        const std::int16_t want[3] = {0x0FE1, 0x1101, -2};
+        ASSERT_TRUE(rig.driver.write_accel_offsets(want).ok());
+        const std::uint8_t base = who == 0x68 ? 0x06 : 0x77;
+        const std::uint8_t step = who == 0x68 ? 2 : 3;
+        EXPECT_EQ(rig.model.reg(base), 0x0F);
+        EXPECT_EQ(rig.model.reg(base + 1), 0xE1);
+        EXPECT_EQ(rig.model.reg(static_cast<std::uint8_t>(base + 2 * step)), 0xFF);
+        EXPECT_EQ(rig.model.reg(static_cast<std::uint8_t>(base + 2 * step + 1)), 0xFE);
+    }
+}
+
+TEST(AccelOffsetRegisters, AWriteThatDoesNotStickIsAMismatch) {
+    Rig rig{mpu6050::Config{}, at_driver_scale()};
+    ASSERT_TRUE(rig.driver.init().ok());
+    // Flip a bit of the first register's written low byte on the bus: the read-back differs.
+    rig.faults.add({hal::host::BusFault::Kind::BitFlip, rig.transactions(), 1, 2, 3, true});
+    const std::int16_t want[3] = {0x1001, 0x1101, 0x1201};
+    const auto s = rig.driver.write_accel_offsets(want);
+    ASSERT_FALSE(s.ok());
+    EXPECT_EQ(s.error().code, ErrorCode::ConfigMismatch);
+    EXPECT_EQ(s.error().reg, 0x06);
+}
+
+TEST(StillWindow, AccelThresholdsAreTheDocumentedOnes) {
+    const auto window = [](std::int16_t z0, std::int16_t z1) {
+        mpu6050::StillWindow w;
+        w.add({{0, 0, z0}, 0, {0, 0, 0}});
+        w.add({{0, 0, z1}, 0, {0, 0, 0}});
+        return w.check({}, mpu6050::GyroRange::Dps250, mpu6050::AccelRange::G2);
+    };
+    // |a| spread of 50 mg (819.2 LSB at +-2 g): 819 passes, 820 does not.
+    EXPECT_TRUE(window(16384 - 409, 16384 + 410).still);
+    EXPECT_EQ(window(16384 - 410, 16384 + 410).reason, MotionReason::AccelSpread);
+    // Mean within 100 mg of 1 g (1638.4 LSB): 18022 passes, 18023 does not.
+    EXPECT_TRUE(window(18022, 18022).still);
+    EXPECT_EQ(window(18023, 18023).reason, MotionReason::NotOneG);
+    EXPECT_TRUE(window(14746, 14746).still);
+    EXPECT_EQ(window(14745, 14745).reason, MotionReason::NotOneG);
+}
+
 } // namespace

@@ -422,10 +422,20 @@ TEST(Application, MissedSamplesAreTheRoundedPeriodsMinusOneForAnyGap) {
 
 TEST(Application, CalWritesTheOffsetRegistersWithoutACalibrationModel) {
     Rig rig{app::AppSettings{}};
+    // At rest with a gyro bias of (60, -40, 20) LSB at the stream's +-250 dps: (30, -20, 10) at
+    // the driver's +-500 dps (65.5 LSB per deg/s), i.e. -15, 10, -5 units of XG/YG/ZG_OFFS_USR
+    // (32.8 per deg/s).
+    rig.model.serve(std::vector<mpu6050::sim::ModelSample>(600, {0, 0, 16384, -3920, 60, -40, 20}));
     ASSERT_TRUE(rig.application.bring_up().ok());
     StringSource rx{"cal\n"};
     rig.application.poll_commands(rx);
     EXPECT_NE(rig.uart.bytes.find("gyro offsets written"), std::string::npos) << rig.uart.bytes;
+    const auto reg16 = [&rig](std::uint8_t a) {
+        return static_cast<std::int16_t>(rig.model.reg(a) << 8 | rig.model.reg(a + 1));
+    };
+    EXPECT_EQ(reg16(0x13), -15);
+    EXPECT_EQ(reg16(0x15), 10);
+    EXPECT_EQ(reg16(0x17), -5);
 }
 
 } // namespace

@@ -1,8 +1,9 @@
 // The board's calibration workflow (firmware/app/calibration_control.hpp) over the register
 // model and a RAM flash region: the gyro bias at rest and the six-position session against the
-// simulator's known errors, the record saved and loaded at the next boot, and every way a stored
-// record must be refused (none, corrupt, another sensor, other ranges, a save cut by power loss).
-// Float and fixed-point builds alike.
+// simulator's known errors, the record saved and loaded at the next boot, the stored records
+// that must be refused (none, corrupt, another sensor, other ranges), the sensor's own offset
+// registers, and failing buses and flash. Float and fixed-point builds alike. (Power loss during
+// a save: test_calibration_record.cpp.)
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -32,17 +33,17 @@ using firmware_test::StringSource;
 using Flash = hal::RamFlash<1024>;
 using Bus = hal::host::FaultBus<Model>;
 
-template <class T> struct Board {
+template <class T, class Region = Flash> struct Board {
     using Filters = app::FilterBank<T>;
     using App =
-        app::Application<Bus, SimClock, StringSink, Filters, mpu6050::CalibrationModel<T>, Flash>;
+        app::Application<Bus, SimClock, StringSink, Filters, mpu6050::CalibrationModel<T>, Region>;
     SimClock clock;
     Model model;
     Bus bus{model};
     StringSink uart;
     App application;
 
-    Board(Flash& flash, const app::AppSettings& settings, const mpu6050::sim::ModelOptions& o)
+    Board(Region& flash, const app::AppSettings& settings, const mpu6050::sim::ModelOptions& o)
         : model{clock, o}, application{bus, clock, uart, settings,
                                        Filters::coefficients(settings.filters)} {
         application.attach_storage(flash);
@@ -93,6 +94,15 @@ std::vector<mpu6050::sim::ModelSample> still(std::size_t n) {
     return s;
 }
 
+/// The same turning slowly about z: no calibration at rest can be taken.
+std::vector<mpu6050::sim::ModelSample> turning(std::size_t n) {
+    auto s = still(n);
+    for (std::size_t i = 0; i < s.size(); ++i) {
+        s[i].gz = static_cast<std::int16_t>(i * 3);
+    }
+    return s;
+}
+
 double dps(std::int32_t q24) {
     return q24 / 16777216.0 * 180.0 / 3.14159265358979323846;
 }
@@ -126,8 +136,15 @@ TYPED_TEST(CalibrationOnTheBoard, GyroBiasAtRestIsMeasuredSavedAndLoadedAtTheNex
     EXPECT_NEAR(dps(next.application.calibration().values().gyro_offset[0]), 600.0 / 65.5, 1e-4);
     EXPECT_EQ(flash.erases(), 1U) << "loading never writes";
     next.command("cal show");
-    EXPECT_TRUE(next.said("cal: in use flash, sensor 0x68, +-500 dps, +-4 g")) << next.uart.bytes;
-    EXPECT_TRUE(next.said("cal: gyro offset mdps 9160 -107 2244")) << next.uart.bytes;
+    EXPECT_TRUE(next.said("ok: cal in use flash, sensor 0x68, +-500 dps, +-4 g"))
+        << next.uart.bytes;
+    // 600 LSB at 65.5 LSB per deg/s (PS 6.1), in rad/s Q7.24, within one LSB of the driver's
+    // rounding.
+    const double q = 600.0 / 65.5 * 3.14159265358979323846 / 180.0 * 16777216.0;
+    const std::size_t at = next.uart.bytes.find("# cal go0 ");
+    ASSERT_NE(at, std::string::npos) << next.uart.bytes;
+    EXPECT_NEAR(std::stod(next.uart.bytes.substr(at + 10)), q, 1.0);
+    EXPECT_TRUE(next.said("cal gg22 16777216")) << next.uart.bytes;
 }
 
 TYPED_TEST(CalibrationOnTheBoard, TheCalibrationIsAppliedBeforeTheFilter) {
@@ -200,11 +217,7 @@ TYPED_TEST(CalibrationOnTheBoard, RefusesACorruptRecordAndEraseLeavesNone) {
 TYPED_TEST(CalibrationOnTheBoard, RefusesACalibrationWhileMoving) {
     Flash flash;
     Board<TypeParam> b{flash, text_settings(), chip()};
-    auto s = still(3000);
-    for (std::size_t i = 0; i < s.size(); ++i) {
-        s[i].gz = static_cast<std::int16_t>(i * 3);
-    }
-    b.model.serve(s);
+    b.model.serve(turning(3000));
     ASSERT_TRUE(b.application.bring_up().ok());
     b.command("cal");
     EXPECT_TRUE(b.said("error: calibration refused: ")) << b.uart.bytes;
@@ -220,31 +233,42 @@ struct SixCapture {
     double scale[3] = {};
 };
 
-SixCapture six_capture(std::uint64_t seed) {
+/// `gen --scenario six-position --duration D --seed SEED --sensor-seed SENSOR`: its rows, and
+/// its sensor model (the true errors).
+struct Generated {
+    imu_sim::SampleFile file;
+    imu_sim::SensorModel model;
+};
+Generated generate_six_position(double duration_s, std::uint64_t seed, std::uint64_t sensor_seed) {
     imu_sim::ScenarioOptions o;
     o.name = "six-position";
-    o.duration_s = 60.0;
+    o.duration_s = duration_s;
     o.seed = seed;
     o.rest_s = 10.0;
     imu_sim::SensorModelConfig sensor;
-    sensor.seed = 100 + seed;
+    sensor.seed = sensor_seed;
     std::string error;
     auto g = imu_sim::Generator::create(o, sensor, error);
     EXPECT_TRUE(g) << error;
-    SixCapture out;
     imu_sim::SampleFile file = g->header();
     imu_sim::SampleRow row{};
     while (g->next(row)) {
         file.rows.push_back(row);
     }
-    out.stream = imu_sim::to_model_stream(file);
-    out.rate_hz = file.sample_rate_hz;
-    const auto b = g->model().accel_offset_g();
+    return {file, g->model()};
+}
+
+SixCapture six_capture(std::uint64_t seed) {
+    const Generated gen = generate_six_position(60.0, seed, 100 + seed);
+    SixCapture out;
+    out.stream = imu_sim::to_model_stream(gen.file);
+    out.rate_hz = gen.file.sample_rate_hz;
+    const auto b = gen.model.accel_offset_g();
     out.offset_g[0] = b.x;
     out.offset_g[1] = b.y;
     out.offset_g[2] = b.z;
     for (int i = 0; i < 3; ++i) {
-        out.scale[i] = g->model().accel_matrix()[i][i];
+        out.scale[i] = gen.model.accel_matrix()[i][i];
     }
     return out;
 }
@@ -260,7 +284,7 @@ TYPED_TEST(CalibrationOnTheBoard, SixPositionFindsTheSimulatorsOffsetsAndScales)
         ASSERT_TRUE(b.application.bring_up().ok());
         b.command("cal six");
         EXPECT_TRUE(
-            b.said("six-position: hold each face still for 2 s; missing: +X -X +Y -Y +Z -Z"))
+            b.said("ok: six-position: hold each face still for 2 s; missing: +X -X +Y -Y +Z -Z"))
             << b.uart.bytes;
         b.steps(cap.stream.samples.size());
         ASSERT_TRUE(b.said("captured; missing: none")) << "seed " << seed << b.uart.bytes;
@@ -279,23 +303,8 @@ TYPED_TEST(CalibrationOnTheBoard, SixPositionFindsTheSimulatorsOffsetsAndScales)
 TYPED_TEST(CalibrationOnTheBoard, TakesAHostCalibrationLineByLineAndKeepsIt) {
     // imu-sim calibrate's six-position solution (cross-axis terms and gyro gain included) for
     // the simulator's sensor 42, sent as its --commands lines, then saved and loaded again.
-    imu_sim::ScenarioOptions o;
-    o.name = "six-position";
-    o.duration_s = 95.0;
-    o.seed = 1;
-    o.rest_s = 10.0;
-    imu_sim::SensorModelConfig sensor;
-    sensor.seed = 42;
-    std::string error;
-    auto g = imu_sim::Generator::create(o, sensor, error);
-    ASSERT_TRUE(g) << error;
-    imu_sim::SampleFile file = g->header();
-    imu_sim::SampleRow row{};
-    while (g->next(row)) {
-        file.rows.push_back(row);
-    }
     namespace cal = imu_sim::calibration;
-    const cal::Capture capture = cal::capture_from_samples(file);
+    const cal::Capture capture = cal::capture_from_samples(generate_six_position(95.0, 1, 42).file);
     const auto poses = cal::detect_poses(capture);
     cal::Solution solution = cal::solve(poses, cal::Method::SixPosition);
     cal::solve_gyro_gain(capture, poses, solution);
@@ -327,11 +336,9 @@ TYPED_TEST(CalibrationOnTheBoard, TakesAHostCalibrationLineByLineAndKeepsIt) {
     ASSERT_TRUE(next.application.bring_up().ok());
     const auto& got = next.application.calibration().values();
     std::size_t differing = 0;
-    app::detail::for_each_value(got, [&](std::size_t k, const std::int32_t& v) {
-        app::detail::for_each_value(want, [&](std::size_t j, const std::int32_t& w) {
-            differing += (k == j && v != w) ? 1U : 0U;
-        });
-    });
+    for (std::size_t k = 0; k < app::kCalibrationValues; ++k) {
+        differing += app::value_at(got, k) != app::value_at(want, k) ? 1U : 0U;
+    }
     EXPECT_EQ(differing, 0U) << "the board holds the host's values to the bit";
     EXPECT_NE(got.gyro_gain[1][1], mpu6050::CalibrationQ24::kOne) << "a gyro gain came across";
 }
@@ -389,8 +396,7 @@ TYPED_TEST(CalibrationOnTheBoard, ChipMovesTheOffsetsIntoTheFamilysRegisters) {
             EXPECT_NEAR(v.accel_gain[i][i] / 16777216.0, 1.0 / k[i], 1e-4) << i;
         }
         b.command("cal chip");
-        ASSERT_TRUE(b.said("ok: offsets in the sensor's registers, gains in the calibration"))
-            << b.uart.bytes;
+        ASSERT_TRUE(b.said("ok: offsets in the sensor's registers")) << b.uart.bytes;
         EXPECT_EQ(b.application.calibration().values().accel_offset[2], 0);
         // The family's registers moved by -offset in +-16 g LSB (2048 per g, bit 0 kept); the
         // other family's addresses untouched.
@@ -440,6 +446,164 @@ TYPED_TEST(CalibrationOnTheBoard, ChipWritesTheGyroOffsetRegisters) {
     }
     EXPECT_NEAR(sum / 100, 0.0, 1.5) << "the sensor reads without its bias";
     EXPECT_EQ(b.application.calibration().values().gyro_offset[0], 0);
+}
+
+TYPED_TEST(CalibrationOnTheBoard, OffsetsInTheSensorsRegistersAreSavedAndWrittenAgainAtBoot) {
+    const int o[3] = {100, -200, 300};
+    const double k[3] = {1.01, 0.99, 1.02};
+    Flash flash;
+    const auto x_trim = [](Model& m) {
+        return static_cast<std::int16_t>(m.reg(0x06) << 8 | m.reg(0x07));
+    };
+    std::int16_t moved = 0;
+    {
+        Board<TypeParam> b{flash, text_settings(), chip()};
+        auto faces = six_faces(o, k);
+        const auto more = still(2000);
+        faces.insert(faces.end(), more.begin(), more.end());
+        b.model.serve(faces);
+        ASSERT_TRUE(b.application.bring_up().ok());
+        b.command("cal six");
+        b.steps(7 * 600); // the six faces, then +z again
+        b.command("cal");
+        b.command("cal chip");
+        ASSERT_TRUE(b.said("ok: offsets in the sensor's registers")) << b.uart.bytes;
+        moved = x_trim(b.model);
+        EXPECT_NE(moved, 0x1001);
+        b.command("cal save");
+        ASSERT_TRUE(b.said("ok: calibration saved")) << b.uart.bytes;
+    }
+    // Power cycle: the part is back at its factory trim and zero gyro offsets.
+    Board<TypeParam> next{flash, text_settings(), chip()};
+    next.model.serve(still(2000));
+    EXPECT_EQ(x_trim(next.model), 0x1001);
+    ASSERT_TRUE(next.application.bring_up().ok());
+    EXPECT_TRUE(next.said("calibration loaded from flash")) << next.uart.bytes;
+    EXPECT_EQ(x_trim(next.model), moved) << "the record put the change back";
+    EXPECT_EQ(static_cast<std::int16_t>(next.model.reg(0x13) << 8 | next.model.reg(0x14)), -300);
+    // A silent reset of the sensor: the driver writes the gyro's again, the application the
+    // accelerometer's (after the sample that brings it back).
+    next.model.brown_out();
+    next.steps(20);
+    EXPECT_EQ(x_trim(next.model), moved);
+    EXPECT_GE(next.application.health().reinits, 1U);
+    next.command("cal erase");
+    EXPECT_TRUE(next.said("ok: calibration erased, none in use")) << next.uart.bytes;
+    EXPECT_EQ(x_trim(next.model), 0x1001) << "factory trim back";
+    EXPECT_EQ(next.model.reg(0x13), 0);
+}
+
+TYPED_TEST(CalibrationOnTheBoard, AChipWriteThatFailsChangesNothing) {
+    Flash flash;
+    Board<TypeParam> b{flash, text_settings(), chip()};
+    b.model.serve(still(4000));
+    ASSERT_TRUE(b.application.bring_up().ok());
+    b.command("cal 400");
+    const std::int32_t before = b.application.calibration().values().gyro_offset[0];
+    // The gyro burst write of `cal chip` is the next transaction: refused by the device.
+    b.bus.add({hal::host::BusFault::Kind::DataNack, b.bus.transactions(), 1});
+    b.command("cal chip");
+    EXPECT_TRUE(b.said("error: offset registers not written: ")) << b.uart.bytes;
+    EXPECT_EQ(b.application.calibration().values().gyro_offset[0], before) << "still corrected";
+    EXPECT_EQ(b.model.reg(0x13), 0);
+    EXPECT_EQ(b.application.counters().command_errors, 1U);
+}
+
+TYPED_TEST(CalibrationOnTheBoard, AFlashThatFailsIsReportedAndTheCalibrationKept) {
+    struct Refusing : Flash {
+        hal::FlashStatus erase() { return hal::Err{hal::FlashError::WriteProtected}; }
+    } flash;
+    Board<TypeParam, Refusing> b{flash, text_settings(), chip()};
+    b.model.serve(still(3000));
+    ASSERT_TRUE(b.application.bring_up().ok());
+    b.command("cal");
+    b.command("cal save");
+    EXPECT_TRUE(b.said("error: flash: write_protected")) << b.uart.bytes;
+    b.command("cal erase");
+    EXPECT_EQ(b.application.calibration().source(), app::CalibrationSource::Measured)
+        << "a failed erase leaves the calibration in use";
+    EXPECT_EQ(b.application.counters().command_errors, 2U);
+}
+
+TYPED_TEST(CalibrationOnTheBoard, NothingIsSavedWithoutASensorOrACalibration) {
+    Flash flash;
+    Board<TypeParam> b{flash, text_settings(), chip()};
+    b.command("cal save"); // before any bring-up
+    EXPECT_TRUE(b.said("error: sensor not ready: nothing saved")) << b.uart.bytes;
+    b.model.serve(still(3000));
+    ASSERT_TRUE(b.application.bring_up().ok());
+    b.command("cal save");
+    EXPECT_TRUE(b.said("error: nothing to save")) << b.uart.bytes;
+    EXPECT_EQ(flash.erases(), 0U);
+}
+
+TYPED_TEST(CalibrationOnTheBoard, ARefusedCalibrationKeepsTheTimeLine) {
+    Flash flash;
+    Board<TypeParam> b{flash, text_settings(), chip()};
+    b.model.serve(turning(3000));
+    ASSERT_TRUE(b.application.bring_up().ok());
+    b.steps(10);
+    b.command("cal");
+    ASSERT_TRUE(b.said("error: calibration refused"));
+    b.steps(10);
+    EXPECT_EQ(b.application.counters().missed, 0U) << "the held loop is not counted as lost";
+}
+
+TYPED_TEST(CalibrationOnTheBoard, ShowGivesEveryValueOfAFullCalibration) {
+    Flash flash;
+    Board<TypeParam> b{flash, text_settings(), chip()};
+    b.model.serve(still(3000));
+    ASSERT_TRUE(b.application.bring_up().ok());
+    b.command("cal ag22 -16777215");
+    b.command("cal ag21 -1234567");
+    b.command("cal gg12 1048576");
+    b.command("cal show");
+    EXPECT_TRUE(b.said("cal ag21 -1234567\r\n")) << b.uart.bytes;
+    EXPECT_TRUE(b.said("cal ag22 -16777215\r\n")) << b.uart.bytes;
+    EXPECT_TRUE(b.said("cal gg12 1048576\r\n")) << b.uart.bytes;
+    EXPECT_TRUE(b.said("cal gg22 16777216\r\n")) << b.uart.bytes;
+    // Every value, one line each: copied back, they give the same calibration.
+    std::size_t lines = 0;
+    for (std::size_t at = 0; (at = b.uart.bytes.find("# cal ", at)) != std::string::npos; ++at) {
+        ++lines;
+    }
+    EXPECT_EQ(lines, 24U);
+    EXPECT_TRUE(b.said("ok: cal in use set")) << b.uart.bytes;
+}
+
+TYPED_TEST(CalibrationOnTheBoard, SixPositionIgnoresATiltedFace) {
+    // +Z held 20 degrees off vertical: still, |a| = 1 g, z reads 0.94 g, but 0.34 g across.
+    Flash flash;
+    Board<TypeParam> b{flash, text_settings(), chip()};
+    std::vector<mpu6050::sim::ModelSample> tilted(1000, {2802, 0, 7698, 0, 0, 0, 0});
+    b.model.serve(tilted);
+    ASSERT_TRUE(b.application.bring_up().ok());
+    b.command("cal six");
+    b.steps(900);
+    EXPECT_FALSE(b.said("+Z captured")) << b.uart.bytes;
+}
+
+TEST(CalibrationSession, IsTheOneDocsCalibrationMdShows) {
+    // docs/calibration.md, "On the board": the fixed-point application over the simulator's
+    // sensor 42 (six-position, 40 s, motion seed 1): `cal`, then `cal six` to the end.
+    const imu_sim::ModelStream stream =
+        imu_sim::to_model_stream(generate_six_position(40.0, 1, 42).file);
+    Flash flash;
+    app::AppSettings s = text_settings(stream.accel_range, stream.gyro_range);
+    s.divider = 100000;
+    Board<fusion::fixed::Q24> b{flash, s, imu_sim::model_options_for(stream)};
+    b.model.serve(stream.samples, stream.times_us);
+    ASSERT_TRUE(b.application.bring_up().ok());
+    b.command("cal");
+    b.command("cal six");
+    b.steps(stream.samples.size() - 400);
+    b.command("cal save");
+    for (const char* line :
+         {"# ok: gyro bias mdps 145 1182 574\r\n", "# six-position: -Y captured; missing: -Z\r\n",
+          "# cal: accel offset ug -11886 -36623 -16157 gain ppm 1001312 1020901 989122\r\n",
+          "# ok: calibration saved\r\n"}) {
+        EXPECT_TRUE(b.said(line)) << line << b.uart.bytes;
+    }
 }
 
 } // namespace

@@ -20,10 +20,9 @@ app::CalibrationRecord example(std::int32_t seed) {
     r.gyro_range = mpu6050::GyroRange::Dps500;
     r.accel_range = mpu6050::AccelRange::G4;
     std::int32_t k = seed;
-    app::detail::for_each_value(r.values, [&k](std::size_t, std::int32_t& v) {
-        v = k * 7919 - 40000;
-        ++k;
-    });
+    for (std::size_t i = 0; i < app::kCalibrationValues; ++i, ++k) {
+        app::value_at(r.values, i) = k * 7919 - 40000;
+    }
     return r;
 }
 
@@ -38,26 +37,36 @@ bool same(const app::CalibrationRecord& a, const app::CalibrationRecord& b) {
 TEST(CalibrationRecord, HasTheDocumentedLayout) {
     app::CalibrationRecord r = example(1);
     r.values.accel_offset[0] = 0x12345678;
+    r.chip_gyro[1] = -300;
+    r.chip_accel_delta[2] = 0x0102;
     std::uint8_t b[app::kRecordBytes];
     app::encode_record(r, b);
     EXPECT_EQ(std::memcmp(b, "MCAL", 4), 0);
     EXPECT_EQ(b[4], 1); // version, little-endian
     EXPECT_EQ(b[5], 0);
-    EXPECT_EQ(b[6], 112); // length
+    EXPECT_EQ(b[6], 124); // length
     EXPECT_EQ(b[8], 0x68);
     EXPECT_EQ(b[9], 1);  // FS_SEL of +-500 dps
     EXPECT_EQ(b[10], 1); // AFS_SEL of +-4 g
     EXPECT_EQ(b[12], 0x78);
     EXPECT_EQ(b[15], 0x12);
-    // CRC-16/CCITT-FALSE over bytes 4..107, computed here bit by bit (poly 0x1021, init 0xFFFF).
+    EXPECT_EQ(b[110] | b[111] << 8, 0x10000 - 300); // gyro register y, int16 little-endian
+    EXPECT_EQ(b[118], 0x02);                        // accel register z's change
+    EXPECT_EQ(b[119], 0x01);
+    // CRC-16/CCITT-FALSE over bytes 4..119, computed here bit by bit (poly 0x1021, init 0xFFFF).
     std::uint16_t crc = 0xFFFF;
-    for (std::size_t i = 4; i < 108; ++i) {
+    for (std::size_t i = 4; i < 120; ++i) {
         crc = static_cast<std::uint16_t>(crc ^ (b[i] << 8));
         for (int bit = 0; bit < 8; ++bit) {
             crc = static_cast<std::uint16_t>((crc & 0x8000) ? (crc << 1) ^ 0x1021 : crc << 1);
         }
     }
-    EXPECT_EQ(b[108] | b[109] << 8, crc);
+    EXPECT_EQ(b[120] | b[121] << 8, crc);
+    EXPECT_EQ(b[122] | b[123], 0);
+    const auto back = app::decode_record(b);
+    ASSERT_TRUE(back.ok());
+    EXPECT_EQ(back.value().chip_gyro[1], -300);
+    EXPECT_EQ(back.value().chip_accel_delta[2], 0x0102);
 }
 
 TEST(CalibrationRecord, RoundTripsThroughAFlashRegion) {
@@ -86,6 +95,7 @@ TEST(CalibrationRecord, RefusesEveryDamagedRecord) {
     EXPECT_EQ(decode_with(4, 2).error(), RecordError::Version);
     EXPECT_EQ(decode_with(6, 100).error(), RecordError::Version);
     EXPECT_EQ(decode_with(0, 'X').error(), RecordError::NotARecord);
+    EXPECT_EQ(decode_with(123, 1).error(), RecordError::NotARecord) << "reserved bytes set";
     // Every single-bit flip in the CRC-covered bytes is caught.
     for (std::size_t i = 8; i < app::kRecordCrcOffset + 2; ++i) {
         for (int bit = 0; bit < 8; ++bit) {

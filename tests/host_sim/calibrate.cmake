@@ -67,7 +67,7 @@ add_test(NAME imu_sim.calibrate.e2e_smooth_inclination
 set_tests_properties(imu_sim.calibrate.e2e_smooth_inclination PROPERTIES TIMEOUT 300)
 # The same with what the board computes itself (`cal six` and `cal`: per-axis accelerometer
 # offset and scale, gyro bias, no gyro gain): better than raw, and within 0.75 degrees of the
-# ideal runs (measured 1.030 against 0.353; the simulated gyro's scale errors of up to 2 % are
+# ideal runs (measured 1.029 against 0.353; the simulated gyro's scale errors of up to 2 % are
 # what is left, docs/calibration.md).
 add_test(NAME imu_sim.calibrate.e2e_smooth_inclination_board
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/calibrate_e2e.sh $<TARGET_FILE:imu-sim>

@@ -102,8 +102,7 @@ TEST(CalibrationBoard, TheBoardsOwnComputationFindsTheSimulatorsOffsetsAndScales
     for (std::uint64_t seed = 1; seed <= 5; ++seed) {
         const Simulated sim = six_position(seed, 100 + seed);
         const auto poses = cal::detect_poses(sim.capture);
-        mpu6050::CalibrationQ24 board{};
-        const cal::Solution s = cal::solve_board(sim.capture, poses, &board);
+        const cal::Solution s = cal::solve_board(sim.capture, poses);
         expect_matches_truth(s, sim, "board", seed);
         double worst_offset = 0.0;
         double worst_scale = 0.0;
@@ -114,8 +113,6 @@ TEST(CalibrationBoard, TheBoardsOwnComputationFindsTheSimulatorsOffsetsAndScales
                 std::max(worst_scale, std::fabs(s.sensitivity[i][i] / sim.matrix[i][i] - 1.0));
             worst_gyro =
                 std::max(worst_gyro, std::fabs(s.gyro_bias_dps[i] - sim.mean_gyro_bias_dps[i]));
-            EXPECT_EQ(board.accel_offset[i], fusion::fixed::Q24::from_double(s.offset_g[i]).raw())
-                << "the same values";
             // The board's gyro bias (its first still second) against the model's mean bias.
             EXPECT_NEAR(s.gyro_bias_dps[i], sim.mean_gyro_bias_dps[i], 0.05) << seed;
         }

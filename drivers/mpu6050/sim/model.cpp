@@ -63,12 +63,6 @@ constexpr std::size_t kMaxCatchUpTicks = 100'000;
 } // namespace
 
 Model::Model(SimClock& clock, ModelOptions options) : clock_{clock}, options_{options} {
-    for (unsigned i = 0; i < 3; ++i) {
-        const std::uint8_t a = accel_offset_address(options_.who_am_i, i);
-        const auto trim = static_cast<std::uint16_t>(kFactoryAccelTrim[i]);
-        regs_[a] = static_cast<std::uint8_t>(trim >> 8); // factory values
-        regs_[a + 1] = static_cast<std::uint8_t>(trim & 0xFFu);
-    }
     for (std::uint8_t i = 0; i < 4; ++i) {
         regs_[R(Reg::SELF_TEST_X) + i] = options_.self_test_codes[i];
     }
@@ -80,6 +74,14 @@ void Model::reset_registers() {
         if (!is_factory_register(a)) {
             regs_[a] = mpu6050::reset_value(a);
         }
+    }
+    // The accelerometer offsets come back as the factory trim at every reset, whatever was
+    // written to them (the family's addresses).
+    for (unsigned i = 0; i < 3; ++i) {
+        const std::uint8_t a = accel_offset_address(options_.who_am_i, i);
+        const auto trim = static_cast<std::uint16_t>(kFactoryAccelTrim[i]);
+        regs_[a] = static_cast<std::uint8_t>(trim >> 8);
+        regs_[a + 1] = static_cast<std::uint8_t>(trim & 0xFFu);
     }
     fifo_.clear();
     fifo_last_ = 0;
