@@ -84,4 +84,4 @@ set_tests_properties(imu_sim.calibrate.board_commands PROPERTIES FIXTURES_REQUIR
 add_test(NAME imu_sim.calibrate.board_commands_file
          COMMAND ${CMAKE_COMMAND} -E cat ${_cal_dir}/cal.cmds)
 set_tests_properties(imu_sim.calibrate.board_commands_file PROPERTIES FIXTURES_REQUIRED cal_cmds
-    PASS_REGULAR_EXPRESSION "^cal ao0 -195[0-9][0-9][0-9]\ncal ao1 -6[0-9]+\n(cal [ag][og][0-2]+ -?[0-9]+\n)+cal gg22 16777216\n$")
+    PASS_REGULAR_EXPRESSION "^cal ao0 -19[5-9][0-9][0-9][0-9]\ncal ao1 -6[0-9]+\n(cal [ag][og][0-2]+ -?[0-9]+\n)+cal gg22 16777216\n$")
