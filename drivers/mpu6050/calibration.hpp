@@ -45,6 +45,8 @@ constexpr std::uint32_t isqrt32(std::uint32_t v) {
 
 namespace detail {
 constexpr std::uint32_t times(double v, double k) {
+    // v * k > 0: +0.5 and truncation round to nearest (std::lround is not constexpr).
+    // NOLINTNEXTLINE(bugprone-incorrect-roundings)
     return static_cast<std::uint32_t>(v * k + 0.5);
 }
 } // namespace detail

@@ -379,11 +379,11 @@ template <class Loop, class Output, class Flash> class CalibrationControl {
             state_.have_factory = true;
             state_.factory_reinits = reinits;
         }
-        std::int16_t values[3];
+        std::int16_t values[3] = {0, 0, 0};
         for (unsigned i = 0; i < 3U; ++i) {
-            const std::int16_t f = state_.factory[i];
-            values[i] = static_cast<std::int16_t>(
-                (mpu6050::saturate16(std::int32_t{f} + delta[i]) & ~1) | (f & 1));
+            const std::int32_t f = state_.factory[i];
+            const std::int32_t moved = (mpu6050::saturate16(f + delta[i]) & ~1) | (f & 1);
+            values[i] = static_cast<std::int16_t>(moved);
         }
         if (const auto s = sensor.write_accel_offsets(values); !s.ok()) {
             return s;
