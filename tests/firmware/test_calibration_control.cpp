@@ -159,9 +159,9 @@ TYPED_TEST(CalibrationOnTheBoard, TheCalibrationIsAppliedBeforeTheFilter) {
             b.command("cal 400");
         }
         b.steps(1000); // 5 s
-        const auto q = b.application.filters().output(0, 0, 0).quat_q30;
-        const double w = q[0] / 1073741824.0; // Q30
-        const double z = q[3] / 1073741824.0;
+        const protocol::Sample out = b.application.filters().output(0, 0, 0);
+        const double w = out.quat_q30[0] / 1073741824.0; // Q30
+        const double z = out.quat_q30[3] / 1073741824.0;
         return std::abs(2.0 * std::atan2(z, w) * 180.0 / 3.14159265358979323846);
     };
     // (The robust filter learns some of the bias at rest by itself: 7.2 deg instead of 11.2.)
