@@ -20,6 +20,7 @@
 
 #include "drivers/mpu6050/calibration.hpp"
 #include "drivers/mpu6050/six_position.hpp"
+#include "firmware/app/accel_offset_registers.hpp"
 #include "firmware/app/calibration_record.hpp"
 #include "firmware/app/command_types.hpp"
 #include "firmware/app/output_stage.hpp"
@@ -44,14 +45,8 @@ template <class Loop, class Output, class Flash> class CalibrationControl {
         mpu6050::SixPosition six{};
         bool six_active = false;
         bool loaded = false;
-        /// The accelerometer offset registers' change from the factory trim (cal chip), and the
-        /// factory trim read after the bring-up it was read in (the part reloads it at every
-        /// reset, so the change is written again after each: on_sample()).
-        std::int16_t accel_delta[3] = {0, 0, 0};
-        std::int16_t factory[3] = {0, 0, 0};
-        bool have_factory = false;
-        std::uint32_t factory_reinits = 0;
-        std::uint32_t applied_reinits = 0;
+        /// What `cal chip` put into the accelerometer offset registers.
+        AccelOffsetRegisters accel_registers{};
     };
     struct NoState {};
 
@@ -86,13 +81,15 @@ template <class Loop, class Output, class Flash> class CalibrationControl {
             }
             use(r.value().values, CalibrationSource::Flash);
             const CalibrationRecord& rec = r.value();
-            if (any(rec.chip_gyro) || any(rec.chip_accel_delta)) {
+            if (any_nonzero(rec.chip_gyro) || any_nonzero(rec.chip_accel_delta)) {
                 if (const auto s = loop_.sensor().set_gyro_offsets(rec.chip_gyro); !s.ok()) {
                     (void)refuse_chip("calibration loaded; gyro registers not written: ",
                                       s.error().code);
                     return;
                 }
-                if (const auto s = apply_accel_delta(rec.chip_accel_delta); !s.ok()) {
+                if (const auto s =
+                        state_.accel_registers.apply(loop_.sensor(), rec.chip_accel_delta);
+                    !s.ok()) {
                     (void)refuse_chip("calibration loaded; accel registers not written: ",
                                       s.error().code);
                     return;
@@ -168,8 +165,7 @@ template <class Loop, class Output, class Flash> class CalibrationControl {
     /// write the accelerometer offset registers again after the sensor was reset.
     void on_sample(const mpu6050::Sample& s) {
         if constexpr (kModel) {
-            if (any(state_.accel_delta) &&
-                loop_.sensor().health().reinits != state_.applied_reinits) {
+            if (state_.accel_registers.needs_rewrite(loop_.sensor())) {
                 rewrite_accel_delta();
             }
             if (!state_.six_active) {
@@ -212,7 +208,7 @@ template <class Loop, class Output, class Flash> class CalibrationControl {
                 chip << " " << Signed{v};
             }
             chip << " accel change";
-            for (const std::int16_t v : state_.accel_delta) {
+            for (const std::int16_t v : state_.accel_registers.delta()) {
                 chip << " " << Signed{v};
             }
             output_.reply(chip);
@@ -245,10 +241,10 @@ template <class Loop, class Output, class Flash> class CalibrationControl {
                 r.values = state_.values;
                 for (unsigned i = 0; i < 3U; ++i) {
                     r.chip_gyro[i] = loop_.sensor().gyro_offsets()[i];
-                    r.chip_accel_delta[i] = state_.accel_delta[i];
+                    r.chip_accel_delta[i] = state_.accel_registers.delta()[i];
                 }
-                if (state_.source == CalibrationSource::None && !any(r.chip_gyro) &&
-                    !any(r.chip_accel_delta)) {
+                if (state_.source == CalibrationSource::None && !any_nonzero(r.chip_gyro) &&
+                    !any_nonzero(r.chip_accel_delta)) {
                     return unavailable("nothing to save");
                 }
                 const hal::FlashStatus s = save_record(*flash_, r);
@@ -295,8 +291,8 @@ template <class Loop, class Output, class Flash> class CalibrationControl {
             const mpu6050::AxisRemap& remap = sensor.config().remap;
             const std::int16_t(&old)[3] = sensor.gyro_offsets();
             std::int16_t gyro[3] = {old[0], old[1], old[2]};
-            std::int16_t accel[3] = {state_.accel_delta[0], state_.accel_delta[1],
-                                     state_.accel_delta[2]};
+            const std::int16_t(&kept)[3] = state_.accel_registers.delta();
+            std::int16_t accel[3] = {kept[0], kept[1], kept[2]};
             for (unsigned i = 0; i < 3U; ++i) {
                 // Board axis i is chip axis source[i], negated or not.
                 const unsigned c = remap.source[i] % 3U;
@@ -316,7 +312,7 @@ template <class Loop, class Output, class Flash> class CalibrationControl {
                 v = 0;
             }
             use(c, state_.source);
-            if (const auto s = apply_accel_delta(accel); !s.ok()) {
+            if (const auto s = state_.accel_registers.apply(sensor, accel); !s.ok()) {
                 loop_.restart();
                 return refuse_chip("error: accel registers not written (gyro's are): ",
                                    s.error().code);
@@ -351,7 +347,9 @@ template <class Loop, class Output, class Flash> class CalibrationControl {
     [[nodiscard]] CalibrationSource source() const { return state_.source; }
     [[nodiscard]] const mpu6050::CalibrationQ24& values() const { return state_.values; }
     [[nodiscard]] bool six_running() const { return state_.six_active; }
-    [[nodiscard]] const std::int16_t (&accel_delta() const)[3] { return state_.accel_delta; }
+    [[nodiscard]] const std::int16_t (&accel_delta() const)[3] {
+        return state_.accel_registers.delta();
+    }
 
   private:
     void use(const mpu6050::CalibrationQ24& c, CalibrationSource source) {
@@ -362,45 +360,12 @@ template <class Loop, class Output, class Flash> class CalibrationControl {
         }
     }
 
-    static bool any(const std::int16_t (&v)[3]) { return v[0] != 0 || v[1] != 0 || v[2] != 0; }
-
-    /// The accelerometer registers at factory trim + delta (bit 0 kept: delta is even), the
-    /// factory trim read once per bring-up of the sensor.
-    mpu6050::Status apply_accel_delta(const std::int16_t (&delta)[3]) {
-        auto& sensor = loop_.sensor();
-        const std::uint32_t reinits = sensor.health().reinits;
-        if (!state_.have_factory || state_.factory_reinits != reinits) {
-            if (!any(delta) && !any(state_.accel_delta)) {
-                return {}; // nothing in the registers and nothing to put there
-            }
-            if (const auto s = sensor.read_accel_offsets(state_.factory); !s.ok()) {
-                return s;
-            }
-            state_.have_factory = true;
-            state_.factory_reinits = reinits;
-        }
-        std::int16_t values[3] = {0, 0, 0};
-        for (unsigned i = 0; i < 3U; ++i) {
-            const std::int32_t f = state_.factory[i];
-            const std::int32_t moved = (mpu6050::saturate16(f + delta[i]) & ~1) | (f & 1);
-            values[i] = static_cast<std::int16_t>(moved);
-        }
-        if (const auto s = sensor.write_accel_offsets(values); !s.ok()) {
-            return s;
-        }
-        for (unsigned i = 0; i < 3U; ++i) {
-            state_.accel_delta[i] = delta[i];
-        }
-        state_.applied_reinits = reinits;
-        return {};
-    }
-
     /// After a reset of the sensor (its factory trim is back): the change written again, or,
     /// when that fails, taken back into the calibration, so that the samples stay corrected.
     void rewrite_accel_delta() {
-        const std::int16_t delta[3] = {state_.accel_delta[0], state_.accel_delta[1],
-                                       state_.accel_delta[2]};
-        if (apply_accel_delta(delta).ok()) {
+        const std::int16_t(&kept)[3] = state_.accel_registers.delta();
+        const std::int16_t delta[3] = {kept[0], kept[1], kept[2]};
+        if (state_.accel_registers.rewrite(loop_.sensor()).ok()) {
             return;
         }
         mpu6050::CalibrationQ24 c = state_.values;
@@ -409,8 +374,8 @@ template <class Loop, class Output, class Flash> class CalibrationControl {
             // -delta / 2048 g in Q7.24 is -delta * 8192, in chip axis source[i].
             const std::int32_t g = -std::int32_t{delta[remap.source[i] % 3U]} * 8192;
             c.accel_offset[i] += remap.negate[i] ? -g : g;
-            state_.accel_delta[i] = 0;
         }
+        state_.accel_registers.drop();
         use(c, state_.source);
         output_.message("error: accel registers not rewritten after a reset: ",
                         "corrected in software instead");
@@ -420,11 +385,11 @@ template <class Loop, class Output, class Flash> class CalibrationControl {
     bool clear_chip() {
         auto& sensor = loop_.sensor();
         const std::int16_t zero[3] = {0, 0, 0};
-        if (sensor.has_gyro_offsets() || any(state_.accel_delta)) {
+        if (sensor.has_gyro_offsets() || any_nonzero(state_.accel_registers.delta())) {
             if (const auto s = sensor.set_gyro_offsets(zero); !s.ok()) {
                 return refuse_chip("error: registers not cleared: ", s.error().code);
             }
-            if (const auto s = apply_accel_delta(zero); !s.ok()) {
+            if (const auto s = state_.accel_registers.apply(sensor, zero); !s.ok()) {
                 return refuse_chip("error: registers not cleared: ", s.error().code);
             }
         }

@@ -1,6 +1,9 @@
+// The host's calibration solvers (calibration_solve.hpp): still poses, the six-position and
+// fit solutions, the gyro gain from the moves. The board's own computation and its commands are
+// in calibration_board.cpp, the gyro gain from the moves in calibration_gyro.cpp.
 #include "host_sim/lib/calibration_solve.hpp"
 
-#include "drivers/mpu6050/six_position.hpp"
+#include "host_sim/lib/calibration_math.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -14,22 +17,6 @@
 
 namespace imu_sim::calibration {
 namespace {
-
-double norm(const Vec& v) {
-    return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-}
-
-Vec apply(const Mat& m, const Vec& v) {
-    Vec out{};
-    for (std::size_t i = 0; i < 3; ++i) {
-        out[i] = m[i][0] * v[0] + m[i][1] * v[1] + m[i][2] * v[2];
-    }
-    return out;
-}
-
-Vec minus(const Vec& a, const Vec& b) {
-    return {a[0] - b[0], a[1] - b[1], a[2] - b[2]};
-}
 
 double accel_lsb(int fs_g) {
     const auto range = mpu6050::accel_range_from_g(fs_g);
@@ -103,8 +90,40 @@ Pose make_pose(const Capture& c, std::size_t first, std::size_t n, double face_c
     return p;
 }
 
-/// Solves A x = b (n x n, row-major) by Gaussian elimination with partial pivoting; false when
-/// a pivot is below `tiny` times the largest.
+/// Fit parameters: b (3), then the symmetric G as g00 g11 g22 g01 g02 g12.
+constexpr std::size_t kFitParams = 9;
+
+Mat gain_of(const std::vector<double>& p) {
+    return Mat{Vec{p[3], p[6], p[7]}, Vec{p[6], p[4], p[8]}, Vec{p[7], p[8], p[5]}};
+}
+
+std::vector<double> fit_residuals(const std::vector<Pose>& poses, const std::vector<double>& p) {
+    const Mat g = gain_of(p);
+    const Vec b{p[0], p[1], p[2]};
+    std::vector<double> r;
+    r.reserve(poses.size());
+    for (const Pose& pose : poses) {
+        r.push_back(norm(apply(g, minus(pose.accel_g, b))) - 1.0);
+    }
+    return r;
+}
+
+/// The ellipsoid fit: |G (a_k - b)| - 1 over the poses, from b = 0 and G = I / mean |a|.
+bool fit(const std::vector<Pose>& poses, std::vector<double>& p) {
+    double mean_norm = 0.0;
+    for (const Pose& pose : poses) {
+        mean_norm += norm(pose.accel_g) / static_cast<double>(poses.size());
+    }
+    p.assign(kFitParams, 0.0);
+    p[3] = p[4] = p[5] = 1.0 / mean_norm;
+    return gauss_newton([&](const std::vector<double>& q) { return fit_residuals(poses, q); }, p,
+                        50, 1e-12, 1e-10);
+}
+
+/// One move: the readings between two still poses and the unit gravity direction (up, sensor
+/// frame, accelerometer-corrected) at its start and end.
+} // namespace
+
 bool solve_linear(std::vector<double> a, std::vector<double> b, std::vector<double>& x,
                   double tiny) {
     const std::size_t n = b.size();
@@ -143,201 +162,7 @@ bool solve_linear(std::vector<double> a, std::vector<double> b, std::vector<doub
     return true;
 }
 
-/// Fit parameters: b (3), then the symmetric G as g00 g11 g22 g01 g02 g12.
-constexpr std::size_t kFitParams = 9;
-
-Mat gain_of(const std::vector<double>& p) {
-    return Mat{Vec{p[3], p[6], p[7]}, Vec{p[6], p[4], p[8]}, Vec{p[7], p[8], p[5]}};
-}
-
-std::vector<double> fit_residuals(const std::vector<Pose>& poses, const std::vector<double>& p) {
-    const Mat g = gain_of(p);
-    const Vec b{p[0], p[1], p[2]};
-    std::vector<double> r;
-    r.reserve(poses.size());
-    for (const Pose& pose : poses) {
-        r.push_back(norm(apply(g, minus(pose.accel_g, b))) - 1.0);
-    }
-    return r;
-}
-
-/// Gauss-Newton from `p` on the residuals `f(p)` (a numerical Jacobian by central differences:
-/// the problems here are small and smooth): at most `iterations` steps, until no parameter
-/// moves by more than `tolerance`. False when the normal equations are singular (the data do
-/// not determine the parameters).
-template <class Residuals>
-bool gauss_newton(const Residuals& f, std::vector<double>& p, int iterations, double tolerance,
-                  double tiny) {
-    const std::size_t n = p.size();
-    for (int iteration = 0; iteration < iterations; ++iteration) {
-        const std::vector<double> r = f(p);
-        const std::size_t m = r.size();
-        std::vector<double> jac(m * n);
-        for (std::size_t j = 0; j < n; ++j) {
-            std::vector<double> hi = p;
-            std::vector<double> lo = p;
-            const double h = 1e-6;
-            hi[j] += h;
-            lo[j] -= h;
-            const std::vector<double> rh = f(hi);
-            const std::vector<double> rl = f(lo);
-            for (std::size_t k = 0; k < m; ++k) {
-                jac[k * n + j] = (rh[k] - rl[k]) / (2.0 * h);
-            }
-        }
-        std::vector<double> jtj(n * n, 0.0);
-        std::vector<double> jtr(n, 0.0);
-        for (std::size_t k = 0; k < m; ++k) {
-            for (std::size_t i = 0; i < n; ++i) {
-                jtr[i] -= jac[k * n + i] * r[k];
-                for (std::size_t j = 0; j < n; ++j) {
-                    jtj[i * n + j] += jac[k * n + i] * jac[k * n + j];
-                }
-            }
-        }
-        std::vector<double> step;
-        if (!solve_linear(jtj, jtr, step, tiny)) {
-            return false;
-        }
-        double size = 0.0;
-        for (std::size_t i = 0; i < n; ++i) {
-            p[i] += step[i];
-            size = std::max(size, std::fabs(step[i]));
-        }
-        if (size < tolerance) {
-            break;
-        }
-    }
-    return true;
-}
-
-/// The ellipsoid fit: |G (a_k - b)| - 1 over the poses, from b = 0 and G = I / mean |a|.
-bool fit(const std::vector<Pose>& poses, std::vector<double>& p) {
-    double mean_norm = 0.0;
-    for (const Pose& pose : poses) {
-        mean_norm += norm(pose.accel_g) / static_cast<double>(poses.size());
-    }
-    p.assign(kFitParams, 0.0);
-    p[3] = p[4] = p[5] = 1.0 / mean_norm;
-    return gauss_newton([&](const std::vector<double>& q) { return fit_residuals(poses, q); }, p,
-                        50, 1e-12, 1e-10);
-}
-
-/// One move: the readings between two still poses and the unit gravity direction (up, sensor
-/// frame, accelerometer-corrected) at its start and end.
-struct Move {
-    std::size_t first = 0;
-    std::size_t last = 0; ///< inclusive
-    Vec up_before{};
-    Vec up_after{};
-};
-
-Vec unit(const Vec& v) {
-    const double n = norm(v);
-    return {v[0] / n, v[1] / n, v[2] / n};
-}
-
-/// The residuals of every move for the gyro gain `p` (row-major 9): the up direction of the
-/// pose before, carried through the integrated rotation, minus the pose after's (3 each).
-std::vector<double> move_residuals(const Capture& c, const std::vector<Move>& moves,
-                                   const Vec& bias_dps, const std::vector<double>& p) {
-    constexpr double kRad = 3.14159265358979323846 / 180.0;
-    const double dt = 1.0 / c.sample_rate_hz;
-    const Mat g{Vec{p[0], p[1], p[2]}, Vec{p[3], p[4], p[5]}, Vec{p[6], p[7], p[8]}};
-    std::vector<double> r;
-    r.reserve(moves.size() * 3);
-    for (const Move& m : moves) {
-        // q: the sensor frame at the move's end relative to its start (body-frame integration,
-        // the mean of two consecutive rates over each interval).
-        fusion::Quaternion<double> q = fusion::Quaternion<double>::identity();
-        for (std::size_t k = m.first; k < m.last; ++k) {
-            Vec w{};
-            for (std::size_t i = 0; i < 3; ++i) {
-                w[i] =
-                    0.5 * (c.readings[k].gyro_dps[i] + c.readings[k + 1].gyro_dps[i]) - bias_dps[i];
-            }
-            const Vec wc = apply(g, w);
-            q = q * fusion::from_rotation_vector(fusion::Vec3<double>{wc[0], wc[1], wc[2]} *
-                                                 (kRad * dt));
-        }
-        const fusion::Vec3<double> up{m.up_before[0], m.up_before[1], m.up_before[2]};
-        const fusion::Vec3<double> predicted = q.rotate_inverse(up);
-        r.push_back(predicted.x - m.up_after[0]);
-        r.push_back(predicted.y - m.up_after[1]);
-        r.push_back(predicted.z - m.up_after[2]);
-    }
-    return r;
-}
-
-/// The gyro gain from the identity.
-bool fit_gyro(const Capture& c, const std::vector<Move>& moves, const Vec& bias_dps,
-              std::vector<double>& p) {
-    p = {1, 0, 0, 0, 1, 0, 0, 0, 1};
-    return gauss_newton(
-        [&](const std::vector<double>& q) { return move_residuals(c, moves, bias_dps, q); }, p, 20,
-        1e-10, 1e-8);
-}
-
-} // namespace
-
-void solve_gyro_gain(const Capture& capture, const std::vector<Pose>& poses, Solution& s) {
-    s.move_residual_deg.clear();
-    if (!s.ok || capture.sample_rate_hz <= 0.0) {
-        s.gyro_note = "no accelerometer solution";
-        return;
-    }
-    std::vector<Move> moves;
-    for (std::size_t k = 0; k + 1 < poses.size(); ++k) {
-        Move m;
-        m.first = poses[k].first + poses[k].count - 1;
-        m.last = poses[k + 1].first;
-        m.up_before = unit(apply(s.gain, minus(poses[k].accel_g, s.offset_g)));
-        m.up_after = unit(apply(s.gain, minus(poses[k + 1].accel_g, s.offset_g)));
-        // A move that turns the up direction by less than 10 degrees says little.
-        const double c = m.up_before[0] * m.up_after[0] + m.up_before[1] * m.up_after[1] +
-                         m.up_before[2] * m.up_after[2];
-        if (m.last > m.first && c < std::cos(10.0 * 3.14159265358979323846 / 180.0)) {
-            moves.push_back(m);
-        }
-    }
-    if (moves.size() < kMinMoves) {
-        s.gyro_note = "gyro gain left at the identity: " + std::to_string(moves.size()) +
-                      " moves between still poses, at least " + std::to_string(kMinMoves) +
-                      " needed";
-        return;
-    }
-    std::vector<double> p;
-    std::optional<Mat> m;
-    if (fit_gyro(capture, moves, s.gyro_bias_dps, p)) {
-        s.gyro_gain = Mat{Vec{p[0], p[1], p[2]}, Vec{p[3], p[4], p[5]}, Vec{p[6], p[7], p[8]}};
-        m = inverse(s.gyro_gain);
-    }
-    if (!m) {
-        s.gyro_gain = Mat{Vec{1, 0, 0}, Vec{0, 1, 0}, Vec{0, 0, 1}};
-        s.gyro_note = "gyro gain left at the identity: the moves do not turn about enough axes";
-        return;
-    }
-    s.gyro_sensitivity = *m;
-    s.gyro_gain_fitted = true;
-    const std::vector<double> r = move_residuals(capture, moves, s.gyro_bias_dps, p);
-    for (std::size_t k = 0; k < moves.size(); ++k) {
-        const double e = std::sqrt(r[3 * k] * r[3 * k] + r[3 * k + 1] * r[3 * k + 1] +
-                                   r[3 * k + 2] * r[3 * k + 2]);
-        s.move_residual_deg.push_back(2.0 * std::asin(std::min(1.0, e / 2.0)) * 180.0 /
-                                      3.14159265358979323846);
-    }
-}
-
 namespace {
-/// "missing poses: -x up -y up" for the faces of `missing`.
-std::string missing_faces(const std::vector<int>& missing) {
-    std::string text = "missing poses:";
-    for (const int f : missing) {
-        text += std::string(" ") + kFaceNames[f] + " up";
-    }
-    return text;
-}
-
 void set_ranges(Capture& c, int gyro_fs_dps, int accel_fs_g) {
     c.gyro_range = mpu6050::gyro_range_from_dps(gyro_fs_dps).value_or(mpu6050::GyroRange::Dps250);
     c.accel_range = mpu6050::accel_range_from_g(accel_fs_g).value_or(mpu6050::AccelRange::G2);
@@ -432,6 +257,24 @@ std::vector<Pose> detect_poses(const Capture& capture, const DetectOptions& o) {
     }
     close();
     return poses;
+}
+
+std::string missing_faces(const std::vector<int>& missing) {
+    std::string text = "missing poses:";
+    for (const int f : missing) {
+        text += std::string(" ") + kFaceNames[f] + " up";
+    }
+    return text;
+}
+
+std::vector<double> residuals_mg(const std::vector<Pose>& poses, const Mat& gain,
+                                 const Vec& offset) {
+    std::vector<double> out;
+    out.reserve(poses.size());
+    for (const Pose& p : poses) {
+        out.push_back((norm(apply(gain, minus(p.accel_g, offset))) - 1.0) * 1e3);
+    }
+    return out;
 }
 
 std::optional<Mat> inverse(const Mat& m) {
@@ -531,72 +374,7 @@ Solution solve(const std::vector<Pose>& poses, Method method) {
             s.used.push_back(static_cast<int>(k));
         }
     }
-    for (const Pose& p : poses) {
-        s.residual_mg.push_back((norm(apply(s.gain, minus(p.accel_g, s.offset_g))) - 1.0) * 1e3);
-    }
-    s.ok = true;
-    return s;
-}
-
-Solution solve_board(const Capture& capture, const std::vector<Pose>& poses,
-                     mpu6050::CalibrationQ24* board_values) {
-    Solution s;
-    const double rate = std::max(capture.sample_rate_hz, 2.0);
-    // One second of samples per window, as the board's `cal six` and `cal` (200 at 200 Hz).
-    const auto window = static_cast<std::uint16_t>(std::min(rate, 2000.0));
-    mpu6050::SixPosition six{window};
-    mpu6050::StillWindow still;
-    const mpu6050::CalibrationOptions options;
-    bool have_gyro = false;
-    mpu6050::CalibrationQ24 values;
-    for (const mpu6050::RawSample& r : capture.raw) {
-        mpu6050::Sample sample{r, 0, capture.accel_range, capture.gyro_range, false};
-        if (!six.done()) {
-            (void)six.add(sample);
-        }
-        if (!have_gyro) {
-            still.add(r);
-            if (still.count() == options.samples) {
-                if (still.check(options, capture.gyro_range, capture.accel_range).still) {
-                    for (unsigned i = 0; i < 3; ++i) {
-                        values.gyro_offset[i] = still.gyro_mean(i, capture.gyro_range).raw();
-                    }
-                    have_gyro = true;
-                }
-                still.clear();
-            }
-        }
-    }
-    constexpr double kQ24 = 16777216.0;
-    constexpr double kDeg = 180.0 / 3.14159265358979323846;
-    for (std::size_t i = 0; i < 3; ++i) {
-        s.gyro_bias_dps[i] = values.gyro_offset[i] / kQ24 * kDeg;
-    }
-    if (!have_gyro) {
-        s.gyro_note = "no still second for the gyro bias";
-    }
-    for (int f = 0; f < 6; ++f) {
-        if ((six.captured() & (1U << static_cast<unsigned>(f))) == 0U) {
-            s.missing.push_back(f);
-        }
-    }
-    if (!s.missing.empty()) {
-        s.error = missing_faces(s.missing);
-        return s;
-    }
-    values = six.result(values);
-    for (std::size_t i = 0; i < 3; ++i) {
-        s.offset_g[i] = values.accel_offset[i] / kQ24;
-        s.gain[i][i] = values.accel_gain[i][i] / kQ24;
-        s.sensitivity[i][i] = 1.0 / s.gain[i][i];
-    }
-    for (const Pose& p : poses) {
-        s.residual_mg.push_back((norm(apply(s.gain, minus(p.accel_g, s.offset_g))) - 1.0) * 1e3);
-    }
-    s.gyro_note = "board method: gyro gain not measured (the identity)";
-    if (board_values != nullptr) {
-        *board_values = values;
-    }
+    s.residual_mg = residuals_mg(poses, s.gain, s.offset_g);
     s.ok = true;
     return s;
 }
@@ -613,42 +391,6 @@ mpu6050::SensorCalibration Solution::to_driver() const {
         }
     }
     return c;
-}
-
-mpu6050::CalibrationQ24 Solution::to_board() const {
-    constexpr double kRad = 3.14159265358979323846 / 180.0;
-    const auto q24 = [](double v) { return fusion::fixed::Q24::from_double(v).raw(); };
-    mpu6050::CalibrationQ24 c;
-    for (std::size_t i = 0; i < 3; ++i) {
-        c.accel_offset[i] = q24(offset_g[i]);
-        c.gyro_offset[i] = q24(gyro_bias_dps[i] * kRad);
-        for (std::size_t j = 0; j < 3; ++j) {
-            c.accel_gain[i][j] = q24(gain[i][j]);
-            c.gyro_gain[i][j] = q24(gyro_gain[i][j]);
-        }
-    }
-    return c;
-}
-
-std::string board_commands(const mpu6050::CalibrationQ24& values) {
-    std::string out;
-    const auto line = [&out](const std::string& key, std::int32_t v) {
-        out += "cal " + key + " " + std::to_string(v) + "\n";
-    };
-    for (std::size_t part = 0; part < 2; ++part) {
-        const char p = part == 0 ? 'a' : 'g';
-        const std::int32_t* offset = part == 0 ? values.accel_offset : values.gyro_offset;
-        const auto& gain = part == 0 ? values.accel_gain : values.gyro_gain;
-        for (std::size_t i = 0; i < 3; ++i) {
-            line(std::string{p} + "o" + std::to_string(i), offset[i]);
-        }
-        for (std::size_t i = 0; i < 3; ++i) {
-            for (std::size_t j = 0; j < 3; ++j) {
-                line(std::string{p} + "g" + std::to_string(i) + std::to_string(j), gain[i][j]);
-            }
-        }
-    }
-    return out;
 }
 
 } // namespace imu_sim::calibration

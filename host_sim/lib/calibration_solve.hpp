@@ -130,6 +130,13 @@ inline constexpr std::size_t kMinMoves = 6;
 /// record's order: `cal ao0 V` .. `cal gg22 V` (firmware/app/command_parser.hpp).
 std::string board_commands(const mpu6050::CalibrationQ24& values);
 
+/// "missing poses: -x up -y up" for the faces (kFaceNames indices) of `missing`.
+std::string missing_faces(const std::vector<int>& missing);
+
+/// |gain (a_k - offset)| - 1 g for each pose k, in mg.
+std::vector<double> residuals_mg(const std::vector<Pose>& poses, const Mat& gain,
+                                 const Vec& offset);
+
 /// The inverse of a 3 x 3 matrix; nullopt when it is (nearly) singular.
 std::optional<Mat> inverse(const Mat& m);
 

@@ -11,6 +11,7 @@
 #include "host_sim/lib/calibration_file.hpp"
 #include "host_sim/lib/calibration_solve.hpp"
 #include "host_sim/lib/generate.hpp"
+#include "tests/host_sim/six_position_capture.hpp"
 
 namespace {
 
@@ -26,37 +27,19 @@ struct Simulated {
 
 /// A six-position capture of the realistic sensor of `sensor_seed` (motion seed `seed`).
 Simulated six_position(std::uint64_t seed, std::uint64_t sensor_seed, double duration_s = 95.0) {
-    imu_sim::ScenarioOptions o;
-    o.name = "six-position";
-    o.duration_s = duration_s;
-    o.seed = seed;
-    o.rest_s = 10.0;
-    imu_sim::SensorModelConfig sensor;
-    sensor.seed = sensor_seed;
-    std::string error;
-    auto g = imu_sim::Generator::create(o, sensor, error);
-    EXPECT_TRUE(g) << error;
+    const calibration_test::Generated g =
+        calibration_test::generate_six_position(duration_s, seed, sensor_seed);
     Simulated out{};
-    imu_sim::SampleFile file = g->header();
-    imu_sim::SampleRow row{};
-    double bias[3] = {0, 0, 0};
-    while (g->next(row)) {
-        file.rows.push_back(row);
-        const auto b = g->gyro_bias_rad_s() * (180.0 / 3.14159265358979323846);
-        bias[0] += b.x;
-        bias[1] += b.y;
-        bias[2] += b.z;
-    }
-    out.capture = cal::capture_from_samples(file);
-    const auto b = g->model().accel_offset_g();
+    out.capture = cal::capture_from_samples(g.file);
+    const auto b = g.model.accel_offset_g();
     out.offset_g[0] = b.x;
     out.offset_g[1] = b.y;
     out.offset_g[2] = b.z;
     for (int i = 0; i < 3; ++i) {
-        out.mean_gyro_bias_dps[i] = bias[i] / static_cast<double>(file.rows.size());
+        out.mean_gyro_bias_dps[i] = g.mean_gyro_bias_dps[i];
         for (int j = 0; j < 3; ++j) {
-            out.matrix[i][j] = g->model().accel_matrix()[i][j];
-            out.gyro_matrix[i][j] = g->model().gyro_matrix()[i][j];
+            out.matrix[i][j] = g.model.accel_matrix()[i][j];
+            out.gyro_matrix[i][j] = g.model.gyro_matrix()[i][j];
         }
     }
     return out;
